@@ -618,16 +618,19 @@ fn c3d_c3dio_param_overflow_is_an_error() {
     );
 }
 
-/// Found by `fuzz_c3d`: a 2.5 kB file whose parameters make c3dio allocate over 2 GB. The
-/// parameter pre-scan refuses it before c3dio sees it.
+/// Found by `fuzz_c3d`: small files whose parameters make c3dio allocate gigabytes (the second
+/// one only through records the pre-scan once stopped reading before c3dio did). The parameter
+/// pre-scan refuses both before c3dio sees them.
 #[test]
 fn c3d_parameters_that_would_exhaust_memory_are_refused() {
-    let path = data_dir().join("fuzz_c3dio_oom.c3d");
-    let e = err_text(read_c3d(&path));
-    // Refused by the pre-scan itself (not by a c3dio panic, which only debug builds raise).
-    assert_contains(&e, &["fuzz_c3dio_oom.c3d", "parameter", "malformed"]);
-    assert!(
-        !e.contains("c3dio could not") && !e.contains("c3dio:"),
-        "{e}"
-    );
+    for name in ["fuzz_c3dio_oom.c3d", "fuzz_c3dio_oom2.c3d"] {
+        let path = data_dir().join(name);
+        let e = err_text(read_c3d(&path));
+        // Refused by the pre-scan itself (not by a c3dio panic, which only debug builds raise).
+        assert_contains(&e, &[name, "parameter", "malformed"]);
+        assert!(
+            !e.contains("c3dio could not") && !e.contains("c3dio:"),
+            "{name}: {e}"
+        );
+    }
 }

@@ -230,9 +230,9 @@ fn precheck(bytes: &[u8]) -> Result<(), String> {
     // The parameter section: every record must fit in it, and the counts c3dio sizes its
     // buffers by (POINT:USED, POINT:FRAMES, ANALOG:USED) must fit the data that follows, so
     // that a crafted file cannot make it allocate gigabytes (found by fuzz_c3d).
-    let param_end =
-        (param_start + BLOCK * usize::from(bytes[param_start + 2]).max(1)).min(bytes.len());
-    let params = scan_parameters(&bytes[param_start..param_end], big_endian)?;
+    // c3dio parses the parameter records from byte 512 up to the data section, whatever the
+    // header's parameter pointer says; scan exactly those bytes.
+    let params = scan_parameters(&bytes[BLOCK..BLOCK * (data_block - 1)], big_endian)?;
     let count = |group: &str, name: &str| {
         params
             .iter()
@@ -272,12 +272,21 @@ fn scan_parameters(sec: &[u8], big_endian: bool) -> Result<Vec<(String, String, 
     let mut params: Vec<(i8, String, usize)> = Vec::new();
     let mut pos = 4;
     let bad = |what: &str| format!("the parameter section is malformed ({what})");
-    while pos + 2 <= sec.len() {
-        let n = usize::from((sec[pos] as i8).unsigned_abs());
-        if n == 0 {
+    // The walk c3dio 0.8 makes (`parse_parameters`): a record starts at `pos`; a group id of 0,
+    // or a record starting in the section's last byte, ends the section; the next record
+    // starts at the offset word plus `offset` bytes.
+    // Every step moves forward, so the walk ends.
+    while pos + 1 < sec.len() {
+        let id = sec[pos + 1] as i8;
+        if id == 0 {
             break;
         }
-        let id = sec[pos + 1] as i8;
+        // A name length of -128 has no absolute value in an i8: c3dio's `abs()` panics on it
+        // (debug) or wraps and walks backwards for ever (release). Found by fuzz_c3d.
+        if sec[pos] == 0x80 {
+            return Err(bad("a record's name length is -128"));
+        }
+        let n = usize::from((sec[pos] as i8).unsigned_abs());
         let name_end = pos + 2 + n;
         let name: String = sec
             .get(pos + 2..name_end)
@@ -292,38 +301,42 @@ fn scan_parameters(sec: &[u8], big_endian: bool) -> Result<Vec<(String, String, 
             .filter(|c| c.is_ascii_graphic() || *c == ' ')
             .take(40)
             .collect();
-        let next = if offset == 0 {
-            sec.len()
-        } else {
-            name_end + offset
-        };
+        let next = name_end + offset;
         if next > sec.len() {
             return Err(format!(
                 "parameter record `{}` points {offset} bytes on, past the end of the parameter section; the file is malformed",
                 shown.trim()
             ));
         }
-        if id < 0 {
-            groups.push((-id, name.trim().to_ascii_uppercase()));
-        } else if id > 0 {
+        // Bytes after the offset word: groups carry a description; parameters a type,
+        // dimensions, data and a description.
+        let mut at = name_end + 2;
+        if id > 0 {
             let ty = *sec
-                .get(name_end + 2)
+                .get(at)
                 .ok_or_else(|| bad("a parameter has no type"))? as i8;
+            if !matches!(ty, -1 | 1 | 2 | 4) {
+                return Err(format!(
+                    "parameter {shown} has data type {ty} (a C3D type is -1, 1, 2 or 4); the file is malformed"
+                ));
+            }
             let ndims = usize::from(
-                *sec.get(name_end + 3)
+                *sec.get(at + 1)
                     .ok_or_else(|| bad("a parameter has no dimensions"))?,
             );
             let dims = sec
-                .get(name_end + 4..name_end + 4 + ndims)
+                .get(at + 2..at + 2 + ndims)
                 .ok_or_else(|| bad("dimensions run past the section"))?;
             // Multiplied in order, as c3dio does: an overflow before a zero dimension is refused.
             let elems = dims
                 .iter()
                 .try_fold(1usize, |a, d| a.checked_mul(usize::from(*d)))
                 .ok_or_else(|| format!("parameter {shown} has dimensions whose product overflows; the file is malformed"))?;
-            let size = elems.saturating_mul(usize::from(ty.unsigned_abs()));
-            let data = name_end + 4 + ndims;
-            if data.saturating_add(size) > sec.len().min(next.max(data)) {
+            let size = elems
+                .checked_mul(usize::from(ty.unsigned_abs()))
+                .ok_or_else(|| format!("parameter {shown} has a data size that overflows; the file is malformed"))?;
+            let data = at + 2 + ndims;
+            if data.saturating_add(size) >= sec.len() {
                 return Err(format!(
                     "parameter {shown} declares {size} bytes of data that do not fit in the parameter section; \
                      the file is malformed"
@@ -335,9 +348,19 @@ fn scan_parameters(sec: &[u8], big_endian: bool) -> Result<Vec<(String, String, 
                 _ => 0,
             };
             params.push((id, name.trim().to_ascii_uppercase(), value));
+            at = data + size;
+        } else {
+            groups.push((-id, name.trim().to_ascii_uppercase()));
         }
-        if offset == 0 || next <= pos {
-            break;
+        let described = usize::from(
+            *sec.get(at)
+                .ok_or_else(|| bad("a description length runs past the section"))?,
+        );
+        if at + 1 + described > sec.len() {
+            return Err(format!(
+                "the description of `{}` runs past the end of the parameter section; the file is malformed",
+                shown.trim()
+            ));
         }
         pos = next;
     }
