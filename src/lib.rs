@@ -12,6 +12,7 @@
 //! GeometryFrame + loads ── solve::equilibrium::assemble ──▶ 22 × 60 problem ── solve::solve ──▶
 //!     muscle forces, contact forces, stability coefficients (per frame; infeasible recorded)
 //! pipeline::Pipeline: Trial ──▶ Evaluation (cached stages) ── study ──▶ tables; effort eqs 7–8
+//! Evaluation + time ── scene::build ──▶ Scene (CPU) ── render (wgpu, `gui`) ──▶ view or image
 //! ```
 //!
 //! Modules: [`math`] (aliases, Euler angles), [`model`] (geometry model), [`motion`] (motion
@@ -19,7 +20,9 @@
 //! [`solve`] (muscle force prediction as a convex program, MODEL.md §5), [`pipeline`] (a trial
 //! through every stage), [`study`] (batch tables), [`effort`] (effort regressions eqs 7–8 and
 //! fitting, MODEL.md §6), [`analysis`] (hold window, reach end, on/off concordance, correlation
-//! with EMG, MODEL.md §7), [`report`] and [`svg`] (output).
+//! with EMG, MODEL.md §7), [`report`] and [`svg`] (output), [`scene`] (what to draw: items,
+//! camera, colours; CPU only), [`shaders`] (the WGSL sources) and, with the `gui` feature,
+//! `render` (wgpu: pipelines, offscreen render and readback).
 
 pub mod analysis;
 pub mod dynamics;
@@ -29,6 +32,10 @@ pub mod model;
 pub mod motion;
 pub mod pipeline;
 pub mod report;
+#[cfg(feature = "gui")]
+pub mod render;
+pub mod scene;
+pub mod shaders;
 pub mod solve;
 pub mod study;
 pub mod svg;

@@ -14,6 +14,8 @@ use shoulderlab::model::rhythm::{AlphaCForm, DickersonRhythm};
 use shoulderlab::model::subject::Subject;
 use shoulderlab::report::PoseReport;
 
+mod cli;
+
 #[derive(Parser)]
 #[command(
     name = "shoulderlab",
@@ -40,6 +42,10 @@ enum Command {
     Run(RunArgs),
     /// Run every condition of a grid (targets × loads × subjects × ϑ) and write one row per trial.
     Study(StudyArgs),
+    /// Draw a trial offscreen (GPU, or a CPU adapter such as llvmpipe): one PNG at a time, a
+    /// frame-exact image sequence, or a video through ffmpeg.
+    #[cfg(feature = "gui")]
+    Render(Box<cli::render::RenderArgs>),
     /// Fit the dissertation's effort models to a user's rated trials (CSV).
     FitEffort {
         /// Ratings CSV (see `shoulderlab::effort` docs for the layout).
@@ -163,8 +169,10 @@ impl ModelEditArgs {
     }
 }
 
+/// What defines a trial on the command line: a motion file or a target, subject, load, model
+/// edits (shared by `run` and `render`).
 #[derive(Args, Clone)]
-struct RunArgs {
+struct TrialArgs {
     /// Motion file (.trc, .c3d, .csv); or give a target with --azimuth/--elevation/--distance.
     file: Option<PathBuf>,
     /// Target azimuth [deg] (synthesized reach).
@@ -184,6 +192,66 @@ struct RunArgs {
     load: String,
     #[command(flatten)]
     edits: ModelEditArgs,
+}
+
+impl TrialArgs {
+    /// The default scenario: mean male, forward reach (azimuth 0°, elevation 35°, 85 % of
+    /// maximum reach), 25 % load, ϑ = 1.0.
+    fn default_scenario() -> Self {
+        TrialArgs {
+            file: None,
+            azimuth: Some(0.0),
+            elevation: Some(35.0),
+            distance: Some(85.0),
+            subject: "male-mean".into(),
+            load: "25%".into(),
+            edits: ModelEditArgs {
+                theta: 1.0,
+                objective: "cubic".into(),
+                disable: Vec::new(),
+                bound_scale: 1.0,
+                static_loads: false,
+            },
+        }
+    }
+
+    fn trial(&self) -> Result<(shoulderlab::pipeline::Trial, Subject)> {
+        use shoulderlab::motion::reach::{ReachTiming, Target};
+        use shoulderlab::pipeline::{MotionSource, Trial};
+        let subject = subject_preset(&self.subject)?;
+        let load = parse_load(&self.load)?;
+        let source = match (&self.file, self.azimuth, self.elevation, self.distance) {
+            (Some(f), None, None, None) => MotionSource::File {
+                path: f.clone(),
+                landmarks: None,
+            },
+            (None, Some(az), Some(el), Some(d)) => MotionSource::Reach {
+                target: Target {
+                    azimuth_deg: az,
+                    elevation_deg: el,
+                    distance_pct: d,
+                },
+                timing: ReachTiming::default(),
+            },
+            _ => bail!("give either a motion file or all of --azimuth, --elevation and --distance"),
+        };
+        let params = self.edits.params(&subject)?;
+        let trial = Trial {
+            subject: subject.clone(),
+            source,
+            load: pipeline_load(load),
+            params,
+            alpha_c: AlphaCForm::Decision,
+            dynamic: !self.edits.static_loads,
+        };
+        Ok((trial, subject))
+    }
+}
+
+#[derive(Args, Clone)]
+struct RunArgs {
+    #[command(flatten)]
+    trial: TrialArgs,
     /// Output directory (created; files in it are replaced atomically). Without it the summary
     /// is printed and nothing is written.
     #[arg(long)]
@@ -287,19 +355,7 @@ fn run() -> Result<()> {
                  25 % load, ϑ = 1.0 (run `shoulderlab --help` for more)"
             );
             run_trial(&RunArgs {
-                file: None,
-                azimuth: Some(0.0),
-                elevation: Some(35.0),
-                distance: Some(85.0),
-                subject: "male-mean".into(),
-                load: "25%".into(),
-                edits: ModelEditArgs {
-                    theta: 1.0,
-                    objective: "cubic".into(),
-                    disable: Vec::new(),
-                    bound_scale: 1.0,
-                    static_loads: false,
-                },
+                trial: TrialArgs::default_scenario(),
                 out: None,
                 dump_system: None,
             })
@@ -309,6 +365,8 @@ fn run() -> Result<()> {
         Some(Command::Torques(a)) => torques(&a),
         Some(Command::Run(a)) => run_trial(&a),
         Some(Command::Study(a)) => study(&a),
+        #[cfg(feature = "gui")]
+        Some(Command::Render(a)) => cli::render::render(&a),
         Some(Command::FitEffort { ratings }) => {
             let table = shoulderlab::effort::read_ratings_csv(&ratings)?;
             print!("{}", shoulderlab::effort::fit_effort(&table));
@@ -622,34 +680,8 @@ fn pipeline_load(l: LoadArg) -> shoulderlab::pipeline::Load {
 }
 
 fn run_trial(a: &RunArgs) -> Result<()> {
-    use shoulderlab::motion::reach::{ReachTiming, Target};
-    use shoulderlab::pipeline::{MotionSource, Pipeline, Trial};
-    let subject = subject_preset(&a.subject)?;
-    let load = parse_load(&a.load)?;
-    let source = match (&a.file, a.azimuth, a.elevation, a.distance) {
-        (Some(f), None, None, None) => MotionSource::File {
-            path: f.clone(),
-            landmarks: None,
-        },
-        (None, Some(az), Some(el), Some(d)) => MotionSource::Reach {
-            target: Target {
-                azimuth_deg: az,
-                elevation_deg: el,
-                distance_pct: d,
-            },
-            timing: ReachTiming::default(),
-        },
-        _ => bail!("give either a motion file or all of --azimuth, --elevation and --distance"),
-    };
-    let params = a.edits.params(&subject)?;
-    let trial = Trial {
-        subject: subject.clone(),
-        source,
-        load: pipeline_load(load),
-        params,
-        alpha_c: AlphaCForm::Decision,
-        dynamic: !a.edits.static_loads,
-    };
+    use shoulderlab::pipeline::Pipeline;
+    let (trial, subject) = a.trial.trial()?;
     let mut p = Pipeline::new(trial)?;
     let started = std::time::Instant::now();
     let eval = p.evaluate()?;
@@ -710,7 +742,7 @@ fn write_run_outputs(
 ) -> Result<()> {
     let s = &eval.summary;
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
-    if let Some(f) = &a.file {
+    if let Some(f) = &a.trial.file {
         if same_file(out, f) {
             bail!("--out is the input file");
         }
@@ -740,7 +772,7 @@ fn write_run_outputs(
     let json = serde_json::json!({
         "subject": subject,
         "load_kg": s.load_kg,
-        "theta": a.edits.theta,
+        "theta": a.trial.edits.theta,
         "frames": eval.frames.len(),
         "summary": s,
         "elements": (0..38).map(|i| serde_json::json!({
@@ -939,13 +971,7 @@ fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         .filter(|d| !d.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
     std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    let tmp = dir.join(format!(
-        ".{}.tmp{}",
-        path.file_name().and_then(|n| n.to_str()).unwrap_or("out"),
-        std::process::id()
-    ));
-    std::fs::write(&tmp, bytes).with_context(|| format!("cannot write {}", tmp.display()))?;
-    std::fs::rename(&tmp, path)
-        .with_context(|| format!("cannot rename {} to {}", tmp.display(), path.display()))?;
+    shoulderlab::textfile::write_atomic(path, bytes)
+        .with_context(|| format!("cannot write {}", path.display()))?;
     Ok(())
 }

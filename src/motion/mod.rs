@@ -478,29 +478,10 @@ pub(crate) fn parse_sample(
 /// Writes `contents` to `path` atomically: to a temporary file in the same folder, then renamed
 /// over `path`, so that a reader never sees a half-written file.
 pub(crate) fn write_atomically(path: &std::path::Path, contents: &[u8]) -> Result<(), MotionError> {
-    use std::io::Write;
-    let file = path.display().to_string();
-    let err = |source| MotionError::Write {
-        file: file.clone(),
+    crate::textfile::write_atomic(path, contents).map_err(|source| MotionError::Write {
+        file: path.display().to_string(),
         source,
-    };
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "motion".to_string());
-    let tmp = path.with_file_name(format!(".{name}.tmp{}", std::process::id()));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(contents)?;
-        f.sync_all()?;
-        drop(f);
-        std::fs::rename(&tmp, path)
-    })();
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(err(e));
-    }
-    Ok(())
+    })
 }
 
 /// A motion file read and mapped to model landmarks, with what was done to it.

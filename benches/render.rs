@@ -1,0 +1,57 @@
+//! Offscreen rendering on the machine's adapter (llvmpipe without a GPU): one 1280×720 frame of
+//! the default scenario's hold, scene building and readback included.
+//!
+//! `cargo bench --bench render`
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use shoulderlab::model::subject::Subject;
+use shoulderlab::motion::reach::Target;
+use shoulderlab::pipeline::{Load, Pipeline, Trial};
+use shoulderlab::render::Offscreen;
+use shoulderlab::scene::{self, BoneMeshes, SceneOptions, SceneSource};
+
+fn bench(c: &mut Criterion) {
+    let subject = Subject::preset("male-mean").expect("preset");
+    let trial = Trial::reach(
+        subject,
+        Target {
+            azimuth_deg: 0.0,
+            elevation_deg: 35.0,
+            distance_pct: 85.0,
+        },
+        Load::PercentOfStrength(25.0),
+    );
+    let mut p = Pipeline::new(trial).expect("trial");
+    let e = p.evaluate().expect("evaluate");
+    let bones = BoneMeshes::procedural(p.model());
+    let src = SceneSource {
+        model: p.model(),
+        evaluation: &e,
+        bones: &bones,
+        stability_multiplier: 1.0,
+    };
+    let mut gpu = match Offscreen::new() {
+        Ok(g) => g,
+        Err(err) => {
+            eprintln!("skipping the render benchmark: {err}");
+            return;
+        }
+    };
+    eprintln!("adapter: {}", gpu.gpu.describe());
+    let options = SceneOptions::default();
+    let mut g = c.benchmark_group("render");
+    g.sample_size(20);
+    g.bench_function("scene_build_hold_frame", |b| {
+        b.iter(|| scene::build(&src, 87, &options).expect("scene"))
+    });
+    g.bench_function("offscreen_1280x720_with_readback", |b| {
+        b.iter(|| {
+            let s = scene::build(&src, 87, &options).expect("scene");
+            gpu.render(&s, 1280, 720).expect("render")
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

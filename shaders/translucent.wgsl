@@ -1,0 +1,40 @@
+// Translucent surfaces: wrapping surfaces, the stability cone, the target. Drawn after the
+// opaque items, back to front, blended, without writing depth. Edges seen at a grazing angle
+// are more opaque, so that a surface's outline reads while its inside stays see-through.
+// Vertex layout as mesh.wgsl (`MeshVertex`).
+
+struct VertexIn {
+    @location(0) position: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) colour: vec4<f32>,
+};
+
+struct VertexOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) world: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) colour: vec4<f32>,
+};
+
+@vertex
+fn vs_main(v: VertexIn) -> VertexOut {
+    var out: VertexOut;
+    out.clip = globals.clip_from_world * vec4<f32>(v.position, 1.0);
+    out.world = v.position;
+    out.normal = v.normal;
+    out.colour = v.colour;
+    return out;
+}
+
+@fragment
+fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
+    let base = srgb_to_linear(in.colour.rgb);
+    let n = normalize(in.normal);
+    let view = normalize(globals.eye.xyz - in.world);
+    let facing = abs(dot(n, view));
+    let l = normalize(globals.light.xyz);
+    let key = abs(dot(n, l));
+    let rgb = min(base * (0.55 + 0.45 * key), vec3<f32>(1.0));
+    let alpha = clamp(abs(in.colour.a) * (1.0 + 1.5 * (1.0 - facing)), 0.0, 0.9);
+    return vec4<f32>(to_target(rgb), alpha);
+}

@@ -1,0 +1,4 @@
+//! Subcommands that live in their own files.
+
+#[cfg(feature = "gui")]
+pub mod render;

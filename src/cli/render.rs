@@ -1,0 +1,270 @@
+//! `shoulderlab render`: offscreen pictures of a trial — one image at a time, a frame-exact
+//! image sequence (one image per sample), or a video through ffmpeg.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{bail, Context, Result};
+use clap::Args;
+
+use shoulderlab::model::asset::Bone;
+use shoulderlab::motion::reach::Phase;
+use shoulderlab::pipeline::{Evaluation, Pipeline};
+use shoulderlab::render::Offscreen;
+use shoulderlab::scene::{
+    self, meshio, BoneMeshes, ColourSource, Colormap, SceneOptions, SceneSource, View,
+};
+
+use crate::TrialArgs;
+
+#[derive(Args, Clone)]
+pub struct RenderArgs {
+    #[command(flatten)]
+    pub trial: TrialArgs,
+    /// Time [s] of the frame to draw (the nearest sample); default: the middle of the hold for
+    /// a synthesized reach, the middle of the trial for a file.
+    #[arg(long)]
+    pub time: Option<f64>,
+    /// `all`: write every frame (one image per sample) into --out-dir.
+    #[arg(long)]
+    pub frames: Option<String>,
+    /// Output PNG (single image).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Output directory for --frames all (frame_00001.png, …).
+    #[arg(long)]
+    pub out_dir: Option<PathBuf>,
+    /// Also encode the sequence as a video (needs ffmpeg on the PATH).
+    #[arg(long)]
+    pub video: Option<PathBuf>,
+    /// View: front, side, top, oblique.
+    #[arg(long, default_value = "oblique")]
+    pub view: String,
+    /// Image size WIDTHxHEIGHT [px].
+    #[arg(long, default_value = "1280x720")]
+    pub size: String,
+    /// Muscle colours: nmfp, force, stress, length.
+    #[arg(long, default_value = "nmfp")]
+    pub colour_by: String,
+    /// Colour map: viridis or blue-red.
+    #[arg(long, default_value = "viridis")]
+    pub colormap: String,
+    /// Draw the wrapping surfaces.
+    #[arg(long)]
+    pub wraps: bool,
+    /// Label the muscles.
+    #[arg(long)]
+    pub labels: bool,
+    /// No legend, time or warnings on the image.
+    #[arg(long)]
+    pub plain: bool,
+    /// 4× multisampling (smoother edges; snapshots use none).
+    #[arg(long)]
+    pub msaa: bool,
+    /// Replace a bone's mesh with a file: BONE=FILE (.vtp, .stl, .obj, in the bone's frame),
+    /// e.g. humerus=rhumerus.vtp. Repeat for more bones.
+    #[arg(long)]
+    pub bone_mesh: Vec<String>,
+    /// Metres per unit of the --bone-mesh files (0.001 for millimetres).
+    #[arg(long, default_value_t = 1.0)]
+    pub mesh_units: f32,
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32)> {
+    let (w, h) = s
+        .split_once(['x', 'X', '×'])
+        .with_context(|| format!("--size {s:?}: write WIDTHxHEIGHT, e.g. 1280x720"))?;
+    let (w, h): (u32, u32) = (
+        w.trim()
+            .parse()
+            .with_context(|| format!("--size {s:?}: width is not a whole number"))?,
+        h.trim()
+            .parse()
+            .with_context(|| format!("--size {s:?}: height is not a whole number"))?,
+    );
+    if !(16..=8192).contains(&w) || !(16..=8192).contains(&h) {
+        bail!("--size {s:?}: each side must be 16–8192 pixels");
+    }
+    Ok((w, h))
+}
+
+/// The middle of the hold for a synthesized reach; the middle of the trial otherwise.
+pub fn default_time(eval: &Evaluation) -> f64 {
+    if let Some(phases) = &eval.phases {
+        let hold: Vec<f64> = eval
+            .times_s
+            .iter()
+            .zip(phases)
+            .filter(|(_, p)| **p == Phase::Hold)
+            .map(|(t, _)| *t)
+            .collect();
+        if let (Some(a), Some(b)) = (hold.first(), hold.last()) {
+            return 0.5 * (a + b);
+        }
+    }
+    match (eval.times_s.first(), eval.times_s.last()) {
+        (Some(a), Some(b)) => 0.5 * (a + b),
+        _ => 0.0,
+    }
+}
+
+fn bone_by_name(s: &str) -> Option<Bone> {
+    Bone::ALL
+        .into_iter()
+        .find(|b| format!("{b:?}").eq_ignore_ascii_case(s))
+}
+
+pub fn render(a: &RenderArgs) -> Result<()> {
+    let (width, height) = parse_size(&a.size)?;
+    let view = View::from_name(&a.view)
+        .with_context(|| format!("--view {:?}: use front, side, top or oblique", a.view))?;
+    let colour_by = ColourSource::from_name(&a.colour_by).with_context(|| {
+        format!(
+            "--colour-by {:?}: use nmfp, force, stress or length",
+            a.colour_by
+        )
+    })?;
+    let colormap = Colormap::ALL
+        .into_iter()
+        .find(|c| c.name() == a.colormap)
+        .with_context(|| format!("--colormap {:?}: use viridis or blue-red", a.colormap))?;
+    let all = match a.frames.as_deref() {
+        None => false,
+        Some("all") => true,
+        Some(other) => bail!("--frames {other:?}: the only value is `all`"),
+    };
+    if all && a.out_dir.is_none() && a.video.is_none() {
+        bail!("--frames all needs --out-dir DIR (and optionally --video FILE)");
+    }
+    if !all && a.out.is_none() {
+        bail!("give --out FILE.png (one image) or --frames all --out-dir DIR");
+    }
+    if let Some(v) = &a.video {
+        if which("ffmpeg").is_none() {
+            bail!(
+                "--video {}: ffmpeg is not on the PATH. Install it (Debian: `apt-get install \
+                 ffmpeg`) or write the frames with --frames all --out-dir DIR and encode them \
+                 yourself",
+                v.display()
+            );
+        }
+    }
+    for out in [&a.out, &a.video].into_iter().flatten() {
+        if let Some(input) = &a.trial.file {
+            if crate::same_file(out, input) {
+                bail!("{} is the input motion file; choose another output", out.display());
+            }
+        }
+    }
+
+    let (trial, _) = a.trial.trial()?;
+    let theta = trial.params.stability_multiplier;
+    let mut pipeline = Pipeline::new(trial)?;
+    let eval = pipeline.evaluate()?;
+    let model = pipeline.model();
+    let mut bones = BoneMeshes::procedural(model);
+    for spec in &a.bone_mesh {
+        let (name, file) = spec
+            .split_once('=')
+            .with_context(|| format!("--bone-mesh {spec:?}: write BONE=FILE"))?;
+        let bone = bone_by_name(name).with_context(|| {
+            format!("--bone-mesh {spec:?}: bones are thorax, clavicle, scapula, humerus, forearm, hand")
+        })?;
+        let mesh = meshio::read_mesh(Path::new(file), a.mesh_units)?;
+        bones.set(bone, mesh);
+    }
+    let src = SceneSource {
+        model,
+        evaluation: &eval,
+        bones: &bones,
+        stability_multiplier: theta,
+    };
+    let options = SceneOptions {
+        colour_by,
+        colormap,
+        wrap_surfaces: a.wraps,
+        labels: a.labels,
+        view,
+        aspect: width as f32 / height as f32,
+        ..SceneOptions::default()
+    };
+    let mut offscreen = if a.msaa {
+        Offscreen::with_msaa(4)?
+    } else {
+        Offscreen::new()?
+    };
+    offscreen.annotate = !a.plain;
+
+    if !all {
+        let t = a.time.unwrap_or_else(|| default_time(&eval));
+        let scene = scene::build_at_time(&src, t, &options)?;
+        let image = offscreen.render(&scene, width, height)?;
+        let out = a.out.as_deref().context("--out")?;
+        image.write_png(out)?;
+        for w in &scene.warnings {
+            eprintln!("warning: {w}");
+        }
+        println!(
+            "wrote {} ({width}×{height}, frame {} at {:.2} s, {} view, {})",
+            out.display(),
+            scene.frame + 1,
+            scene.time_s,
+            view.name(),
+            offscreen.gpu.describe()
+        );
+        return Ok(());
+    }
+
+    let dir = match &a.out_dir {
+        Some(d) => d.clone(),
+        None => std::env::temp_dir().join(format!("shoulderlab-frames-{}", std::process::id())),
+    };
+    std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    let n = eval.times_s.len();
+    let bar = indicatif::ProgressBar::new(n as u64);
+    // One image per sample, whatever the rendering speed: the camera is fitted to the whole
+    // trial once, so it does not move between frames.
+    let (lo, hi) = scene::trial_bounds(&src);
+    let options = SceneOptions {
+        camera: Some(scene::OrbitCamera::fit(view, lo, hi, options.aspect)),
+        ..options
+    };
+    for f in 0..n {
+        let scene = scene::build(&src, f, &options)?;
+        let image = offscreen.render(&scene, width, height)?;
+        image.write_png(&dir.join(format!("frame_{:05}.png", f + 1)))?;
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    println!("wrote {n} frames (one per sample) to {}", dir.display());
+    if let Some(video) = &a.video {
+        let rate = if n > 1 {
+            (n - 1) as f64 / (eval.times_s[n - 1] - eval.times_s[0])
+        } else {
+            25.0
+        };
+        let status = std::process::Command::new("ffmpeg")
+            .args(["-y", "-loglevel", "error", "-framerate"])
+            .arg(format!("{rate:.6}"))
+            .arg("-i")
+            .arg(dir.join("frame_%05d.png"))
+            .args(["-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p"])
+            .arg(video)
+            .status()
+            .context("cannot start ffmpeg")?;
+        if !status.success() {
+            bail!("ffmpeg failed ({status}); the frames are in {}", dir.display());
+        }
+        println!("wrote {} ({rate:.2} frames/s)", video.display());
+        if a.out_dir.is_none() {
+            let _ = std::fs::remove_dir_all(&dir);
+        }
+    }
+    Ok(())
+}
+
+fn which(program: &str) -> Option<PathBuf> {
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .map(|d| d.join(program))
+        .find(|p| p.is_file())
+}

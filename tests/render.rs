@@ -1,0 +1,187 @@
+//! The wgpu renderer on whatever adapter the machine has (in CI: Mesa's llvmpipe CPU adapter):
+//! golden images, determinism, image sequences, and that the tolerance catches a changed
+//! muscle colour.
+#![cfg(feature = "gui")]
+
+#[path = "support/scenes.rs"]
+mod scenes;
+#[path = "support/snapshot.rs"]
+mod snapshot;
+
+use shoulderlab::pipeline::{Evaluation, Pipeline};
+use shoulderlab::render::Offscreen;
+use shoulderlab::scene::{self, BoneMeshes, SceneOptions, SceneSource, View};
+
+const W: u32 = 320;
+const H: u32 = 240;
+
+fn offscreen() -> Offscreen {
+    Offscreen::new().unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn hold_image(
+    gpu: &mut Offscreen,
+    p: &Pipeline,
+    e: &Evaluation,
+    options: SceneOptions,
+) -> shoulderlab::scene::image::RgbaImage {
+    let bones = BoneMeshes::procedural(p.model());
+    let src = SceneSource {
+        model: p.model(),
+        evaluation: e,
+        bones: &bones,
+        stability_multiplier: p.trial().params.stability_multiplier,
+    };
+    let options = SceneOptions {
+        aspect: W as f32 / H as f32,
+        ..options
+    };
+    let s = scene::build_at_time(&src, scenes::HOLD_MID_S, &options).expect("scene");
+    gpu.render(&s, W, H).expect("render")
+}
+
+fn view(v: View) -> SceneOptions {
+    SceneOptions {
+        view: v,
+        ..SceneOptions::default()
+    }
+}
+
+#[test]
+fn golden_images() {
+    let mut gpu = offscreen();
+    eprintln!("adapter: {}", gpu.gpu.describe());
+    let (p, e) = scenes::reach("male-mean", 0.0, 35.0, 85.0, 25.0);
+    for v in [View::Front, View::Side, View::Oblique] {
+        let img = hold_image(&mut gpu, &p, &e, view(v));
+        snapshot::assert_snapshot(&format!("forward_reach_hold_{}", v.name()), &img);
+    }
+    let img = hold_image(
+        &mut gpu,
+        &p,
+        &e,
+        SceneOptions {
+            wrap_surfaces: true,
+            ..view(View::Oblique)
+        },
+    );
+    snapshot::assert_snapshot("forward_reach_hold_wraps", &img);
+
+    let (p, e) = scenes::reach("male-mean", 120.0, 35.0, 85.0, 25.0);
+    snapshot::assert_snapshot(
+        "azimuth120_hold_oblique",
+        &hold_image(&mut gpu, &p, &e, view(View::Oblique)),
+    );
+    let (p, e) = scenes::reach("female-5th", 0.0, 35.0, 85.0, 25.0);
+    snapshot::assert_snapshot(
+        "female5th_hold_oblique",
+        &hold_image(&mut gpu, &p, &e, view(View::Oblique)),
+    );
+    let (p, e) = scenes::reach("male-95th", 0.0, 35.0, 85.0, 25.0);
+    snapshot::assert_snapshot(
+        "male95th_hold_oblique",
+        &hold_image(&mut gpu, &p, &e, view(View::Oblique)),
+    );
+}
+
+/// The tolerance is not so loose that a muscle's colour can change unnoticed.
+#[test]
+fn changing_one_muscle_colour_fails_the_comparison() {
+    let mut gpu = offscreen();
+    let (p, e) = scenes::reach("male-mean", 0.0, 35.0, 85.0, 25.0);
+    let base = hold_image(&mut gpu, &p, &e, view(View::Oblique));
+    // Anterior deltoid (Appendix F 22), in front of the shoulder in the oblique view.
+    let changed = hold_image(
+        &mut gpu,
+        &p,
+        &e,
+        SceneOptions {
+            colour_overrides: vec![(22, [1.0, 0.0, 0.0, 1.0])],
+            ..view(View::Oblique)
+        },
+    );
+    let diff = base
+        .diff(&changed, snapshot::CHANNEL_THRESHOLD)
+        .expect("same size");
+    assert!(
+        !snapshot::within_tolerance(&diff),
+        "one recoloured muscle changes {} pixels, within the tolerance",
+        diff.differing
+    );
+}
+
+#[test]
+fn the_same_frame_renders_to_identical_bytes() {
+    let mut gpu = offscreen();
+    let (p, e) = scenes::reach("male-mean", 45.0, 35.0, 85.0, 25.0);
+    let a = hold_image(&mut gpu, &p, &e, view(View::Oblique));
+    let b = hold_image(&mut gpu, &p, &e, view(View::Oblique));
+    assert_eq!(a.pixels, b.pixels);
+    // A fresh device gives the same bytes too.
+    let mut gpu2 = offscreen();
+    let c = hold_image(&mut gpu2, &p, &e, view(View::Oblique));
+    assert_eq!(a.pixels, c.pixels);
+}
+
+#[test]
+fn an_image_sequence_has_one_image_per_sample() {
+    let dir = std::env::temp_dir().join(format!("shoulderlab-seq-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let trc = dir.join("short.trc");
+    std::fs::create_dir_all(&dir).expect("dir");
+    // A short synthesized reach written as TRC, then rendered through the CLI.
+    let exe = env!("CARGO_BIN_EXE_shoulderlab");
+    let ok = std::process::Command::new(exe)
+        .args(["reach", "--azimuth", "0", "--elevation", "0", "--distance", "60", "--out"])
+        .arg(&trc)
+        .status()
+        .expect("run reach");
+    assert!(ok.success());
+    let frames = dir.join("frames");
+    let out = std::process::Command::new(exe)
+        .arg("render")
+        .arg(&trc)
+        .args(["--load", "1kg", "--frames", "all", "--size", "64x48", "--out-dir"])
+        .arg(&frames)
+        .output()
+        .expect("run render");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let motion = shoulderlab::motion::load_motion_file(
+        &trc,
+        &shoulderlab::motion::landmarks::LandmarkMap::default(),
+        shoulderlab::motion::DEFAULT_MAX_GAP_FRAMES,
+    )
+    .expect("read back");
+    let samples = motion.motion.times_s.len();
+    let mut names: Vec<String> = std::fs::read_dir(&frames)
+        .expect("frames")
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(names.len(), samples);
+    assert_eq!(names.first().map(String::as_str), Some("frame_00001.png"));
+    assert_eq!(names.last(), Some(&format!("frame_{samples:05}.png")));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn render_cli_refuses_bad_requests_clearly() {
+    let exe = env!("CARGO_BIN_EXE_shoulderlab");
+    let run = |args: &[&str]| {
+        let o = std::process::Command::new(exe)
+            .args(args)
+            .output()
+            .expect("run");
+        assert!(!o.status.success());
+        String::from_utf8_lossy(&o.stderr).into_owned()
+    };
+    let e = run(&["render", "--azimuth", "0", "--elevation", "0", "--distance", "80", "--size", "big", "--out", "x.png"]);
+    assert!(e.contains("--size"), "{e}");
+    let e = run(&["render", "--azimuth", "0", "--elevation", "0", "--distance", "80", "--view", "under", "--out", "x.png"]);
+    assert!(e.contains("--view"), "{e}");
+    let e = run(&["render", "--azimuth", "0", "--elevation", "0", "--distance", "80", "--time", "99", "--out", "x.png"]);
+    assert!(e.contains("outside the trial"), "{e}");
+    let e = run(&["render", "--azimuth", "0", "--elevation", "0", "--distance", "80", "--frames", "all"]);
+    assert!(e.contains("--out-dir"), "{e}");
+}

@@ -1,0 +1,218 @@
+//! The scene layer without a GPU: item counts, unique ids, colours from the colour map, bounds
+//! that contain the skeleton, bones that scale with the subject, picking, frame selection.
+
+#[path = "support/scenes.rs"]
+mod support;
+
+use std::collections::HashSet;
+
+use glam::Vec3;
+use shoulderlab::model::asset::Bone;
+use shoulderlab::scene::{
+    self, BoneMeshes, ColourRange, ColourSource, Colormap, ItemKind, SceneOptions, SceneSource,
+    Shape,
+};
+
+fn v(p: shoulderlab::math::Vec3) -> Vec3 {
+    Vec3::new(p.x as f32, p.y as f32, p.z as f32)
+}
+
+#[test]
+fn a_hold_frame_has_every_item_once_and_colours_follow_the_map() {
+    let (p, e) = support::reach("male-mean", 0.0, 35.0, 85.0, 25.0);
+    let model = p.model();
+    let bones = BoneMeshes::procedural(model);
+    let src = SceneSource {
+        model,
+        evaluation: &e,
+        bones: &bones,
+        stability_multiplier: 1.0,
+    };
+    let options = SceneOptions {
+        wrap_surfaces: true,
+        labels: true,
+        ..SceneOptions::default()
+    };
+    let s = scene::build_at_time(&src, support::HOLD_MID_S, &options).expect("scene");
+    let count = |f: &dyn Fn(&ItemKind) -> bool| s.items.iter().filter(|i| f(&i.kind)).count();
+    assert_eq!(count(&|k| matches!(k, ItemKind::Muscle(_))), 38);
+    assert_eq!(count(&|k| matches!(k, ItemKind::Bone(_))), 6);
+    assert_eq!(
+        count(&|k| matches!(k, ItemKind::WrapSurface(_))),
+        model.wraps.len()
+    );
+    assert_eq!(count(&|k| matches!(k, ItemKind::JointCentre(_))), 5);
+    for kind in [
+        ItemKind::ContactForce,
+        ItemKind::StabilityCone,
+        ItemKind::HandLoad,
+        ItemKind::Target,
+        ItemKind::Floor,
+    ] {
+        assert_eq!(count(&|k| *k == kind), 1, "{kind:?}");
+    }
+    assert_eq!(s.labels.len(), 38);
+    let ids: HashSet<_> = s.items.iter().map(|i| i.id).collect();
+    assert_eq!(ids.len(), s.items.len(), "ids are unique");
+    assert!(s.warnings.is_empty(), "{:?}", s.warnings);
+
+    // Every muscle's colour is the map's colour of its nMFP on the default 0–50 % range.
+    let f = s.frame;
+    assert!((e.times_s[f] - support::HOLD_MID_S).abs() < 0.021);
+    let mut coloured = 0;
+    for item in &s.items {
+        if let ItemKind::Muscle(n) = item.kind {
+            let nmfp = e.frames[f].nmfp[n - 1];
+            assert_eq!(item.value, Some(nmfp));
+            let expect = Colormap::Viridis.at(ColourRange::NMFP_DEFAULT.normalise(nmfp));
+            assert_eq!(item.colour, expect, "element {n}");
+            if nmfp > 0.05 {
+                coloured += 1;
+            }
+        }
+    }
+    assert!(coloured >= 3, "a loaded reach works several muscles");
+    assert_eq!((s.legend.lo, s.legend.hi), (0.0, 50.0));
+
+    // The scene's bounds contain every joint centre and bone landmark of the frame.
+    let (lo, hi) = s.bounds().expect("bounds");
+    for (bone, chains) in shoulderlab::report::WIREFRAME {
+        for name in chains.iter().flat_map(|c| c.iter()) {
+            let p = model.landmark(bone, name).expect("landmark");
+            let q = v(e.geometry[f].poses.get(bone).apply(&p));
+            assert!(
+                q.cmpge(lo - Vec3::splat(1e-4)).all() && q.cmple(hi + Vec3::splat(1e-4)).all(),
+                "{bone:?} {name} at {q} outside {lo}..{hi}"
+            );
+        }
+    }
+}
+
+#[test]
+fn colours_follow_the_map_for_given_values_and_sources() {
+    let (p, e) = support::reach("female-mean", 45.0, 35.0, 85.0, 25.0);
+    let model = p.model();
+    let bones = BoneMeshes::procedural(model);
+    let src = SceneSource {
+        model,
+        evaluation: &e,
+        bones: &bones,
+        stability_multiplier: 1.0,
+    };
+    let range = ColourRange { lo: 0.0, hi: 200.0 };
+    let s = scene::build(
+        &src,
+        80,
+        &SceneOptions {
+            colour_by: ColourSource::Force,
+            colormap: Colormap::BlueRed,
+            range: Some(range),
+            ..SceneOptions::default()
+        },
+    )
+    .expect("scene");
+    for item in &s.items {
+        if let ItemKind::Muscle(n) = item.kind {
+            let force = e.frames[80].nmfp[n - 1] * e.fmax_n[n - 1];
+            assert!((item.value.expect("solved") - force).abs() < 1e-9);
+            assert_eq!(item.colour, Colormap::BlueRed.at(force / 200.0));
+        }
+    }
+    // An override wins over the map (what the snapshot test changes).
+    let s2 = scene::build(
+        &src,
+        80,
+        &SceneOptions {
+            colour_overrides: vec![(5, [1.0, 0.0, 0.0, 1.0])],
+            ..SceneOptions::default()
+        },
+    )
+    .expect("scene");
+    let deltoid = s2
+        .items
+        .iter()
+        .find(|i| i.kind == ItemKind::Muscle(5))
+        .expect("element 5");
+    assert_eq!(deltoid.colour, [1.0, 0.0, 0.0, 1.0]);
+}
+
+fn mesh_extent(bones: &BoneMeshes, bone: Bone) -> Vec3 {
+    let m = bones.get(bone).expect("mesh");
+    let (lo, hi) = m.bounds().expect("bounds");
+    hi - lo
+}
+
+#[test]
+fn bones_scale_with_the_subject() {
+    let (small, _) = support::reach("female-5th", 0.0, 0.0, 50.0, 0.0);
+    let (large, _) = support::reach("male-95th", 0.0, 0.0, 50.0, 0.0);
+    let (ms, ml) = (small.model(), large.model());
+    let ratio = (ml.scale / ms.scale) as f32;
+    assert!(ratio > 1.1, "the presets differ in size ({ratio})");
+    let (bs, bl) = (BoneMeshes::procedural(ms), BoneMeshes::procedural(ml));
+    for bone in Bone::ALL {
+        let (a, b) = (mesh_extent(&bs, bone), mesh_extent(&bl, bone));
+        let r = b.length() / a.length();
+        assert!((r - ratio).abs() < 1e-3 * ratio, "{bone:?}: {r} vs {ratio}");
+    }
+}
+
+#[test]
+fn bone_meshes_are_well_formed_and_recognisably_sized() {
+    let (p, _) = support::reach("male-mean", 0.0, 0.0, 50.0, 0.0);
+    let bones = BoneMeshes::procedural(p.model());
+    for bone in Bone::ALL {
+        let m = bones.get(bone).expect("mesh");
+        assert!(m.triangle_count() > 50, "{bone:?}");
+        assert!(m.indices.iter().all(|i| (*i as usize) < m.positions.len()));
+        assert!(m.positions.iter().flatten().all(|c| c.is_finite()));
+    }
+    // Humerus about as long as GH–EJC plus the head; thorax taller than wide.
+    let h = mesh_extent(&bones, Bone::Humerus);
+    assert!(h.max_element() > 0.28 && h.max_element() < 0.36, "{h}");
+}
+
+#[test]
+fn picking_finds_the_muscle_under_a_ray() {
+    let (p, e) = support::reach("male-mean", 0.0, 35.0, 85.0, 25.0);
+    let model = p.model();
+    let bones = BoneMeshes::procedural(model);
+    let src = SceneSource {
+        model,
+        evaluation: &e,
+        bones: &bones,
+        stability_multiplier: 1.0,
+    };
+    let s = scene::build(&src, 90, &SceneOptions::default()).expect("scene");
+    // From the camera towards the centre of each muscle's tube.
+    let eye = s.camera.eye();
+    let mut found = 0;
+    for item in &s.items {
+        let (ItemKind::Muscle(_), Shape::Mesh(m)) = (&item.kind, &item.shape) else {
+            continue;
+        };
+        let (lo, hi) = m.bounds().expect("bounds");
+        let centre = (lo + hi) * 0.5;
+        if let Some((id, _)) = s.pick_ray(eye, (centre - eye).normalize()) {
+            assert!(s.item(id).is_some());
+            if id == item.id {
+                found += 1;
+            }
+        }
+    }
+    // Some muscles are hidden behind bones or others from this view; many are not.
+    assert!(found >= 8, "{found} muscles picked under their own centre");
+    // A ray into empty space picks nothing.
+    assert!(s.pick_ray(eye, (eye - Vec3::from(s.camera.target)).normalize()).is_none());
+}
+
+#[test]
+fn frames_are_chosen_exactly_and_bad_times_are_refused() {
+    let times = [0.0, 0.04, 0.08, 0.12];
+    assert_eq!(scene::frame_at_time(&times, 0.05).expect("in"), 1);
+    assert_eq!(scene::frame_at_time(&times, 0.12).expect("in"), 3);
+    let e = scene::frame_at_time(&times, 9.0).expect_err("outside");
+    assert!(e.to_string().contains("outside the trial"), "{e}");
+    assert!(scene::frame_at_time(&times, f64::NAN).is_err());
+    assert!(scene::frame_at_time(&[], 0.0).is_err());
+}
