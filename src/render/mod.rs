@@ -70,29 +70,37 @@ impl GpuContext {
     }
 
     async fn headless_async() -> Result<Self, RenderError> {
-        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
-        let adapter = match instance
-            .request_adapter(&wgpu::RequestAdapterOptions {
-                power_preference: wgpu::PowerPreference::HighPerformance,
-                force_fallback_adapter: false,
-                compatible_surface: None,
-                ..Default::default()
-            })
-            .await
-        {
-            Ok(a) => a,
-            Err(first) => instance
+        // Vulkan/Metal/DX12 first; OpenGL only when none of those has an adapter (probing GL
+        // without a display prints warnings and rarely helps). WGPU_BACKEND overrides both.
+        let from_env = wgpu::Backends::from_env();
+        let mut failures = Vec::new();
+        let mut found = None;
+        for backends in match from_env {
+            Some(b) => vec![b],
+            None => vec![wgpu::Backends::PRIMARY, wgpu::Backends::GL],
+        } {
+            let mut desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+            desc.backends = backends;
+            let instance = wgpu::Instance::new(desc);
+            match instance
                 .request_adapter(&wgpu::RequestAdapterOptions {
-                    power_preference: wgpu::PowerPreference::LowPower,
-                    force_fallback_adapter: true,
+                    power_preference: wgpu::PowerPreference::HighPerformance,
+                    force_fallback_adapter: false,
                     compatible_surface: None,
                     ..Default::default()
                 })
                 .await
-                .map_err(|e| RenderError::NoAdapter {
-                    details: format!("{first}; with a fallback adapter: {e}"),
-                })?,
-        };
+            {
+                Ok(a) => {
+                    found = Some(a);
+                    break;
+                }
+                Err(e) => failures.push(format!("{backends:?}: {e}")),
+            }
+        }
+        let adapter = found.ok_or_else(|| RenderError::NoAdapter {
+            details: failures.join("; "),
+        })?;
         let info = adapter.get_info();
         let (device, queue) = adapter
             .request_device(&wgpu::DeviceDescriptor {

@@ -3,7 +3,7 @@
 //! its bone's frame; the scene places it with the bone's pose.
 //!
 //! The shapes are drawn for recognition, not measurement: the thorax as rib loops on the
-//! ribcage wrapping cylinder with a sternum and a spine, the clavicle as an S-curved tube SC→AC,
+//! ribcage wrapping cylinder (the upper ones smaller, shrunk towards the spine) with a sternum and a spine, the clavicle as an S-curved tube SC→AC,
 //! the scapula as the blade SA–TS–AI with its spine, acromion, coracoid and glenoid cup, the
 //! humerus with its head (the rotator-cuff wrapping sphere) and condyles, radius and ulna, and a
 //! hand closed round the grip.
@@ -102,15 +102,20 @@ fn thorax(model: &Model) -> Mesh {
         let r = rib.radius as f32;
         let plane_n = V3::new(0.0, 0.45, 1.0).normalize();
         let top = ij.z + 0.01 * s;
+        // Posterior direction across the axis: the upper ribs are smaller loops that still
+        // meet the spine, so they shrink towards it.
+        let back = (-V3::Y - a * (-V3::Y).dot(a)).normalize_or(-V3::Y);
         for k in 0..9 {
             let level = top - 0.026 * s * k as f32;
             let d = plane_n.dot(V3::new(0.0, 0.0, level));
+            let f = [0.5, 0.68, 0.8, 0.89, 0.95, 0.99, 1.0, 1.0, 0.98][k];
+            let centre = c + back * r * (1.0 - f);
             let ring: Vec<V3> = (0..36)
                 .map(|j| {
                     let phi = std::f32::consts::TAU * j as f32 / 36.0;
-                    let radial = (u * phi.cos() + w * phi.sin()) * r;
-                    let t = (d - plane_n.dot(c + radial)) / plane_n.dot(a);
-                    c + a * t + radial
+                    let radial = (u * phi.cos() + w * phi.sin()) * r * f;
+                    let t = (d - plane_n.dot(centre + radial)) / plane_n.dot(a);
+                    centre + a * t + radial
                 })
                 .collect();
             // Upper ribs are thinner.

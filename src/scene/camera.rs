@@ -87,16 +87,44 @@ impl OrbitCamera {
         let centre = (lo + hi) * 0.5;
         let radius = ((hi - lo) * 0.5).length().max(0.05);
         let fov_y = 30f32.to_radians();
+        let aspect = aspect.clamp(0.2, 5.0);
         let half_y = fov_y * 0.5;
-        let half_x = (half_y.tan() * aspect.clamp(0.2, 5.0)).atan();
-        let fit = radius / half_y.min(half_x).sin();
-        Self {
+        let half_x = (half_y.tan() * aspect).atan();
+        // Start from the bounding sphere (always fits), then move in until the box's corners
+        // fill 96 % of the tighter side of the frame.
+        let mut cam = Self {
             target: centre.to_array(),
             yaw,
             pitch,
-            distance: fit * 1.02,
+            distance: radius / half_y.min(half_x).sin(),
             fov_y,
+        };
+        for _ in 0..4 {
+            let clip = cam.clip_from_world(aspect);
+            let mut extent = 0.0f32;
+            for corner in 0..8 {
+                let p = V3::new(
+                    if corner & 1 == 0 { lo.x } else { hi.x },
+                    if corner & 2 == 0 { lo.y } else { hi.y },
+                    if corner & 4 == 0 { lo.z } else { hi.z },
+                );
+                let c = clip * p.extend(1.0);
+                if c.w <= 1e-6 {
+                    extent = f32::INFINITY;
+                    break;
+                }
+                extent = extent.max((c.x / c.w).abs()).max((c.y / c.w).abs());
+            }
+            if !extent.is_finite() || extent <= 0.0 {
+                break;
+            }
+            // Perspective: screen extent scales about inversely with the distance to the
+            // points; keep the eye outside the bounding sphere.
+            let target = 0.96;
+            let next = (cam.distance - radius) * extent / target + radius;
+            cam.distance = next.max(radius * 1.05);
         }
+        cam
     }
 
     /// The same camera seen from another named view.

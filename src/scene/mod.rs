@@ -221,7 +221,7 @@ const CONTACT: Rgba = [0.85, 0.22, 0.12, 1.0];
 const CONE: Rgba = [0.95, 0.55, 0.20, 0.22];
 const LOAD: Rgba = [0.80, 0.45, 0.10, 1.0];
 const TARGET: Rgba = [0.90, 0.15, 0.15, 0.45];
-const FLOOR: Rgba = [0.62, 0.64, 0.68, 1.0];
+const FLOOR: Rgba = [0.78, 0.79, 0.82, 1.0];
 const BACKGROUND: Rgba = [0.96, 0.96, 0.97, 1.0];
 
 /// Bone meshes for a model, built once and shared by every frame's scene.
@@ -430,7 +430,7 @@ pub fn trial_bounds(src: &SceneSource) -> (V3, V3) {
 
 /// Muscle tube radius [m] for an element of PCSA `pcsa_cm2` (thicker for bigger muscles).
 fn muscle_radius(pcsa_cm2: f64, scale: f64, width: f32) -> f32 {
-    ((0.0016 + 0.0007 * pcsa_cm2.max(0.0).sqrt()) * scale) as f32 * width
+    ((0.0022 + 0.001 * pcsa_cm2.max(0.0).sqrt()) * scale) as f32 * width
 }
 
 /// Build the scene at the sample nearest `time_s`.
@@ -673,7 +673,7 @@ pub fn build(src: &SceneSource, f: usize, options: &SceneOptions) -> Result<Scen
     // Floor grid: the seat plane (z = 0), 10 cm squares.
     if options.floor {
         let mut lines = Vec::new();
-        let (lo, hi) = (-0.4f32, 0.8f32);
+        let (lo, hi) = (-0.3f32, 0.7f32);
         let mut x = lo;
         while x <= hi + 1e-4 {
             lines.push([x, lo, 0.0]);

@@ -14,8 +14,10 @@ use shoulderlab::scene::image::{ImageDiff, RgbaImage};
 /// shaded colour differently by a step or two.
 pub const CHANNEL_THRESHOLD: u8 = 24;
 /// At most this fraction of pixels may differ (edge pixels that a rasteriser covers
-/// differently). One muscle element covers far more than this in every golden view.
-pub const MAX_DIFFERING_FRACTION: f64 = 0.0005;
+/// differently): 3 pixels of a 320 × 240 golden. The goldens come from the same software
+/// rasteriser (llvmpipe) that CI uses, which is deterministic, so the tolerance can be this
+/// tight; a muscle element in view covers more.
+pub const MAX_DIFFERING_FRACTION: f64 = 0.00005;
 
 pub fn snapshot_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots")
