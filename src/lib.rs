@@ -25,6 +25,8 @@
 //! `render` (wgpu: pipelines, offscreen render and readback).
 
 pub mod analysis;
+#[cfg(feature = "gui")]
+pub mod app;
 pub mod dynamics;
 pub mod effort;
 pub mod math;

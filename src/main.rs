@@ -42,6 +42,8 @@ enum Command {
     Run(RunArgs),
     /// Run every condition of a grid (targets × loads × subjects × ϑ) and write one row per trial.
     Study(StudyArgs),
+    /// The default scenario solved and summarised without the app window.
+    Summary,
     /// Draw a trial offscreen (GPU, or a CPU adapter such as llvmpipe): one PNG at a time, a
     /// frame-exact image sequence, or a video through ffmpeg.
     #[cfg(feature = "gui")]
@@ -349,10 +351,14 @@ fn main() -> ExitCode {
 fn run() -> Result<()> {
     let cli = Cli::parse();
     match cli.command {
+        #[cfg(feature = "gui")]
+        None => shoulderlab::app::run_native().map_err(anyhow::Error::msg),
+        #[cfg(not(feature = "gui"))]
         None => {
             eprintln!(
                 "ShoulderLab default scenario: mean male, forward reach (azimuth 0°, elevation 35°, 85 % of reach), \
-                 25 % load, ϑ = 1.0 (run `shoulderlab --help` for more)"
+                 25 % load, ϑ = 1.0 (built without the `gui` feature: the summary only; run \
+                 `shoulderlab --help` for more)"
             );
             run_trial(&RunArgs {
                 trial: TrialArgs::default_scenario(),
@@ -365,6 +371,11 @@ fn run() -> Result<()> {
         Some(Command::Torques(a)) => torques(&a),
         Some(Command::Run(a)) => run_trial(&a),
         Some(Command::Study(a)) => study(&a),
+        Some(Command::Summary) => run_trial(&RunArgs {
+            trial: TrialArgs::default_scenario(),
+            out: None,
+            dump_system: None,
+        }),
         #[cfg(feature = "gui")]
         Some(Command::Render(a)) => cli::render::render(&a),
         Some(Command::FitEffort { ratings }) => {

@@ -559,14 +559,18 @@ impl Offscreen {
 
     /// As [`Offscreen::new`], with `samples` MSAA samples (1 or 4).
     pub fn with_msaa(samples: u32) -> Result<Self, RenderError> {
-        let gpu = GpuContext::headless()?;
+        Ok(Self::with_gpu(GpuContext::headless()?, samples))
+    }
+
+    /// Offscreen rendering on an existing device (the app's), with `samples` MSAA samples.
+    pub fn with_gpu(gpu: GpuContext, samples: u32) -> Self {
         let renderer = Renderer::new(&gpu.device, OFFSCREEN_FORMAT, samples.max(1));
-        Ok(Self {
+        Self {
             gpu,
             renderer,
             targets: None,
             annotate: true,
-        })
+        }
     }
 
     fn targets(&mut self, width: u32, height: u32) -> Result<&Targets, RenderError> {

@@ -1,0 +1,349 @@
+//! The scenario a user edits, and the solve that runs off the UI thread.
+//!
+//! In: a [`Scenario`] (subject, target or motion file, load, ϑ, objective, disabled elements).
+//! Out: [`Solved`] (the evaluation and the model it was evaluated with), or an error message
+//! naming the file, frame or field. On native targets the solve runs on a worker thread that
+//! keeps its [`Pipeline`] between jobs, so a ϑ or load change re-uses the cached geometry and
+//! dynamics; a newer job replaces any queued one, and the result of a job overtaken while it
+//! ran is dropped. In the browser (one thread) the same code runs inline.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use crate::model::asset::ModelAsset;
+use crate::model::geometry::Model;
+use crate::model::rhythm::{AlphaCForm, DickersonRhythm};
+use crate::model::subject::Subject;
+use crate::motion::reach::{ReachTiming, Target};
+use crate::pipeline::{Evaluation, Load, MotionSource, Pipeline, Trial};
+use crate::scene::BoneMeshes;
+use crate::solve::equilibrium::{ObjectiveKind, SystemParameters};
+
+/// How the hand load is given.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub enum LoadInput {
+    /// Kilograms.
+    Kg(f64),
+    /// Percent of the subject's shoulder strength (MODEL.md §2.2).
+    Percent(f64),
+}
+
+/// Everything a user sets that defines a trial.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Scenario {
+    /// Subject (a preset, possibly edited).
+    pub subject: Subject,
+    /// Target azimuth [deg].
+    pub azimuth_deg: f64,
+    /// Target elevation [deg].
+    pub elevation_deg: f64,
+    /// Target distance [% of maximum reach].
+    pub distance_pct: f64,
+    /// A motion file instead of the synthesized reach.
+    pub file: Option<PathBuf>,
+    /// Hand load.
+    pub load: LoadInput,
+    /// Stability multiplier ϑ.
+    pub theta: f64,
+    /// Objective.
+    pub objective: ObjectiveKind,
+    /// Disabled elements (Appendix F number − 1).
+    pub disabled: Vec<bool>,
+    /// Solve against the dynamic loads (false: static).
+    pub dynamic: bool,
+}
+
+impl Default for Scenario {
+    /// The default scenario (issue "The interactive app"): mean male, forward reach azimuth 0°,
+    /// elevation 35°, 85 % reach, 25 % load, ϑ = 1.0.
+    fn default() -> Self {
+        Self {
+            subject: Subject::preset("male-mean").unwrap_or_else(|| Subject {
+                name: "male-mean".into(),
+                sex: crate::model::subject::Sex::Male,
+                stature_m: 1.783,
+                mass_kg: 84.0,
+                strength_nm: 70.0,
+            }),
+            azimuth_deg: 0.0,
+            elevation_deg: 35.0,
+            distance_pct: 85.0,
+            file: None,
+            load: LoadInput::Percent(25.0),
+            theta: 1.0,
+            objective: ObjectiveKind::Cubic,
+            disabled: vec![false; 38],
+            dynamic: true,
+        }
+    }
+}
+
+impl Scenario {
+    /// The trial it defines.
+    pub fn trial(&self) -> Trial {
+        let mut params = SystemParameters::for_strength(self.subject.strength_nm);
+        params.stability_multiplier = self.theta;
+        params.objective = self.objective;
+        if self.disabled.len() == params.disabled.len() {
+            params.disabled = self.disabled.clone();
+        }
+        Trial {
+            subject: self.subject.clone(),
+            source: match &self.file {
+                Some(path) => MotionSource::File {
+                    path: path.clone(),
+                    landmarks: None,
+                },
+                None => MotionSource::Reach {
+                    target: Target {
+                        azimuth_deg: self.azimuth_deg,
+                        elevation_deg: self.elevation_deg,
+                        distance_pct: self.distance_pct,
+                    },
+                    timing: ReachTiming::default(),
+                },
+            },
+            load: match self.load {
+                LoadInput::Kg(kg) => Load::Kg(kg),
+                LoadInput::Percent(p) => Load::PercentOfStrength(p),
+            },
+            params,
+            alpha_c: AlphaCForm::Decision,
+            dynamic: self.dynamic,
+        }
+    }
+}
+
+/// A solved scenario.
+#[derive(Clone)]
+pub struct Solved {
+    /// What was solved.
+    pub scenario: Scenario,
+    /// The result.
+    pub evaluation: Arc<Evaluation>,
+    /// The model it was evaluated with.
+    pub model: Arc<Model>,
+    /// Bone meshes for the model.
+    pub bones: Arc<BoneMeshes>,
+    /// Wall time of the evaluation.
+    pub elapsed: Duration,
+}
+
+/// Keeps a pipeline between jobs and a model per subject.
+pub struct SolveCore {
+    pipeline: Option<Pipeline>,
+    model: Option<(Subject, Arc<Model>, Arc<BoneMeshes>)>,
+}
+
+impl Default for SolveCore {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl SolveCore {
+    /// Nothing cached yet.
+    pub fn new() -> Self {
+        Self {
+            pipeline: None,
+            model: None,
+        }
+    }
+
+    /// Evaluate a scenario, re-using cached stages where the pipeline allows.
+    pub fn solve(&mut self, scenario: &Scenario) -> Result<Solved, String> {
+        let started = Instant::now();
+        let trial = scenario.trial();
+        let reuse = self.pipeline.as_ref().is_some_and(|p| {
+            let t = p.trial();
+            t.subject == trial.subject && t.alpha_c == trial.alpha_c && t.dynamic == trial.dynamic
+        });
+        if reuse {
+            let p = self.pipeline.as_mut().ok_or("no pipeline")?;
+            if p.trial().source != trial.source {
+                p.set_source(trial.source.clone());
+            }
+            if p.trial().load != trial.load {
+                p.set_load(trial.load);
+            }
+            if p.trial().params != trial.params {
+                p.set_params(trial.params.clone()).map_err(|e| e.to_string())?;
+            }
+        } else {
+            self.pipeline = Some(Pipeline::new(trial.clone()).map_err(|e| e.to_string())?);
+        }
+        let p = self.pipeline.as_mut().ok_or("no pipeline")?;
+        let evaluation = match p.evaluate() {
+            Ok(e) => e,
+            Err(e) => {
+                // Leave no half-updated pipeline behind.
+                self.pipeline = None;
+                return Err(e.to_string());
+            }
+        };
+        let (model, bones) = match &self.model {
+            Some((s, m, b)) if *s == trial.subject => (m.clone(), b.clone()),
+            _ => {
+                let asset = ModelAsset::default_asset().map_err(|e| e.to_string())?;
+                let scale = trial.subject.scale_factor(&asset);
+                let mut m = Model::new(asset, scale);
+                m.rhythm = Box::new(DickersonRhythm {
+                    alpha_c: trial.alpha_c,
+                });
+                let bones = Arc::new(BoneMeshes::procedural(&m));
+                let m = Arc::new(m);
+                self.model = Some((trial.subject.clone(), m.clone(), bones.clone()));
+                (m, bones)
+            }
+        };
+        Ok(Solved {
+            scenario: scenario.clone(),
+            evaluation: Arc::new(evaluation),
+            model,
+            bones,
+            elapsed: started.elapsed(),
+        })
+    }
+}
+
+/// A finished job.
+pub struct Done {
+    /// Job id.
+    pub id: u64,
+    /// Result.
+    pub result: Result<Solved, String>,
+}
+
+/// The background solver.
+pub struct Solver {
+    #[cfg(not(target_arch = "wasm32"))]
+    jobs: std::sync::mpsc::Sender<(u64, Scenario)>,
+    #[cfg(not(target_arch = "wasm32"))]
+    done: std::sync::mpsc::Receiver<Done>,
+    #[cfg(target_arch = "wasm32")]
+    core: SolveCore,
+    #[cfg(target_arch = "wasm32")]
+    queued: Option<(u64, Scenario)>,
+    next_id: u64,
+    /// The job whose result is awaited (None: idle).
+    pub pending: Option<(u64, Instant)>,
+}
+
+impl Default for Solver {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Solver {
+    /// Start the worker (native) or prepare the inline solver (browser).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn new() -> Self {
+        let (jobs, job_rx) = std::sync::mpsc::channel::<(u64, Scenario)>();
+        let (done_tx, done) = std::sync::mpsc::channel::<Done>();
+        std::thread::Builder::new()
+            .name("shoulderlab-solver".into())
+            .spawn(move || {
+                let mut core = SolveCore::new();
+                while let Ok(mut job) = job_rx.recv() {
+                    // Only the newest request matters.
+                    while let Ok(newer) = job_rx.try_recv() {
+                        job = newer;
+                    }
+                    let result = core.solve(&job.1);
+                    if done_tx.send(Done { id: job.0, result }).is_err() {
+                        break;
+                    }
+                }
+            })
+            .ok();
+        Self {
+            jobs,
+            done,
+            next_id: 0,
+            pending: None,
+        }
+    }
+
+    /// Prepare the inline solver (browser: no threads).
+    #[cfg(target_arch = "wasm32")]
+    pub fn new() -> Self {
+        Self {
+            core: SolveCore::new(),
+            queued: None,
+            next_id: 0,
+            pending: None,
+        }
+    }
+
+    /// Ask for a scenario to be solved; any earlier request is superseded.
+    pub fn request(&mut self, scenario: Scenario) -> u64 {
+        self.next_id += 1;
+        let id = self.next_id;
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            let _ = self.jobs.send((id, scenario));
+        }
+        #[cfg(target_arch = "wasm32")]
+        {
+            self.queued = Some((id, scenario));
+        }
+        self.pending = Some((id, Instant::now()));
+        id
+    }
+
+    /// The newest finished result, if the awaited job is done (stale results are dropped).
+    pub fn poll(&mut self) -> Option<Done> {
+        #[cfg(target_arch = "wasm32")]
+        {
+            if let Some((id, s)) = self.queued.take() {
+                let result = self.core.solve(&s);
+                if self.pending.is_some_and(|(p, _)| p == id) {
+                    self.pending = None;
+                }
+                return Some(Done { id, result });
+            }
+            None
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            let mut latest = None;
+            while let Ok(d) = self.done.try_recv() {
+                if self.pending.is_some_and(|(p, _)| p == d.id) {
+                    self.pending = None;
+                    latest = Some(d);
+                }
+            }
+            latest
+        }
+    }
+
+    /// Wait (up to `timeout`) for the awaited job (tests and exports).
+    pub fn wait(&mut self, timeout: Duration) -> Option<Done> {
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            let end = Instant::now() + timeout;
+            while let Some((id, _)) = self.pending {
+                let left = end.saturating_duration_since(Instant::now());
+                if left.is_zero() {
+                    return None;
+                }
+                match self.done.recv_timeout(left) {
+                    Ok(d) if d.id == id => {
+                        self.pending = None;
+                        return Some(d);
+                    }
+                    Ok(_) => {}
+                    Err(_) => return None,
+                }
+            }
+            None
+        }
+        #[cfg(target_arch = "wasm32")]
+        {
+            let _ = timeout;
+            self.poll()
+        }
+    }
+}

@@ -1,0 +1,91 @@
+//! The 3D viewport: the shared [`Renderer`] draws the scene into a texture of the viewport's
+//! size (with its own depth buffer), which egui shows as an image through egui-wgpu. The same
+//! draw path as the offscreen screenshots, so what the app shows is what the tests check.
+
+use crate::render::{Renderer, DEPTH_FORMAT};
+
+/// The viewport texture's format: plain unorm holding sRGB-encoded bytes (the shaders encode),
+/// which is what egui expects of the textures it shows.
+const VIEWPORT_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+use crate::scene::Scene;
+
+/// GPU state of the viewport.
+pub struct Viewport {
+    renderer: Renderer,
+    colour: Option<(wgpu::Texture, wgpu::TextureView, wgpu::TextureView, [u32; 2])>,
+    texture_id: Option<egui::TextureId>,
+}
+
+impl Viewport {
+    /// A viewport drawing with the app's device.
+    pub fn new(device: &wgpu::Device) -> Self {
+        Self {
+            renderer: Renderer::new(device, VIEWPORT_FORMAT, 1),
+            colour: None,
+            texture_id: None,
+        }
+    }
+
+    /// Draw `scene` at `size` [px] and return the egui texture that shows it.
+    pub fn draw(
+        &mut self,
+        rs: &egui_wgpu::RenderState,
+        scene: &Scene,
+        size: [u32; 2],
+    ) -> Option<egui::TextureId> {
+        let size = [size[0].clamp(16, 4096), size[1].clamp(16, 4096)];
+        let device = &rs.device;
+        if self.colour.as_ref().is_none_or(|c| c.3 != size) {
+            let extent = wgpu::Extent3d {
+                width: size[0],
+                height: size[1],
+                depth_or_array_layers: 1,
+            };
+            let tex = device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("viewport colour"),
+                size: extent,
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: VIEWPORT_FORMAT,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+                    | wgpu::TextureUsages::TEXTURE_BINDING,
+                view_formats: &[],
+            });
+            let view = tex.create_view(&Default::default());
+            let depth = device
+                .create_texture(&wgpu::TextureDescriptor {
+                    label: Some("viewport depth"),
+                    size: extent,
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format: DEPTH_FORMAT,
+                    usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                    view_formats: &[],
+                })
+                .create_view(&Default::default());
+            let mut r = rs.renderer.write();
+            match self.texture_id {
+                Some(id) => {
+                    r.update_egui_texture_from_wgpu_texture(
+                        device,
+                        &view,
+                        wgpu::FilterMode::Linear,
+                        id,
+                    );
+                }
+                None => {
+                    self.texture_id =
+                        Some(r.register_native_texture(device, &view, wgpu::FilterMode::Linear));
+                }
+            }
+            self.colour = Some((tex, view, depth, size));
+        }
+        let (_, view, depth, _) = self.colour.as_ref()?;
+        self.renderer
+            .prepare(device, &rs.queue, scene, size[0] as f32 / size[1] as f32);
+        self.renderer.render(device, &rs.queue, view, None, depth);
+        self.texture_id
+    }
+}

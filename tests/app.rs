@@ -1,0 +1,152 @@
+//! The interactive app through egui_kittest with the wgpu renderer (a CPU adapter without a
+//! GPU): snapshots of the default screen, after ϑ = 0.4, scrubbed to the hold, a muscle
+//! selected; state checks for the slider, the cursor, infeasible settings and a malformed
+//! motion file.
+#![cfg(feature = "gui")]
+
+use std::time::Duration;
+
+use egui_kittest::kittest::Queryable;
+use egui_kittest::Harness;
+use shoulderlab::app::{LoadInput, Scenario, ShoulderApp};
+
+const SOLVE: Duration = Duration::from_secs(120);
+
+fn harness() -> Harness<'static, ShoulderApp> {
+    let mut h = Harness::builder()
+        .with_size([1400.0, 860.0])
+        .wgpu()
+        .build_eframe(|cc| ShoulderApp::new(cc));
+    assert!(h.state_mut().wait_for_solve(SOLVE), "the first solve finished");
+    h.run_steps(3);
+    h
+}
+
+fn forces(app: &ShoulderApp) -> Vec<f64> {
+    let e = &app.current.as_ref().expect("solved").evaluation;
+    e.frames.iter().flat_map(|f| f.nmfp.clone()).collect()
+}
+
+#[test]
+fn default_screen_and_theta_change() {
+    let mut h = harness();
+    {
+        let app = h.state();
+        assert!(app.error.is_none(), "{:?}", app.error);
+        let e = &app.current.as_ref().expect("solved").evaluation;
+        assert_eq!(e.frames.len(), 175);
+        assert_eq!(app.settings.scenario, Scenario::default());
+    }
+    // The controls a user looks for are there.
+    assert!(h.query_all_by_label_contains("stability multiplier").count() > 0);
+    assert!(h.query_all_by_label_contains("Play").count() > 0);
+    h.snapshot("app_default");
+
+    // Moving ϑ to 0.4 (what the slider's change does) re-solves; the forces change.
+    let before = forces(h.state());
+    let mut s = h.state().settings.scenario.clone();
+    s.theta = 0.4;
+    h.state_mut().set_scenario(s);
+    assert!(h.state().solving());
+    assert!(h.state_mut().wait_for_solve(SOLVE));
+    h.run_steps(3);
+    let after = forces(h.state());
+    assert_eq!(h.state().current.as_ref().expect("solved").scenario.theta, 0.4);
+    let changed = before
+        .iter()
+        .zip(&after)
+        .filter(|(a, b)| (*a - *b).abs() > 1e-4)
+        .count();
+    assert!(changed > 100, "only {changed} forces changed");
+    // The previous result stays as the ghost.
+    assert_eq!(h.state().previous.as_ref().expect("ghost").scenario.theta, 1.0);
+    h.snapshot("app_theta_0_4");
+}
+
+#[test]
+fn scrubbing_moves_the_cursor_and_selecting_highlights() {
+    let mut h = harness();
+    // Scrub to the middle of the hold.
+    h.state_mut().set_time(3.5);
+    h.run_steps(2);
+    let app = h.state();
+    let f = app.frame().expect("frame");
+    let e = &app.current.as_ref().expect("solved").evaluation;
+    assert!((e.times_s[f] - 3.5).abs() < 0.021);
+    assert_eq!(
+        e.phases.as_ref().expect("phases")[f],
+        shoulderlab::motion::reach::Phase::Hold
+    );
+    h.snapshot("app_hold");
+    // Stepping moves one sample; the scene follows the cursor.
+    h.state_mut().step(1);
+    let app = h.state();
+    assert_eq!(app.frame(), Some(f + 1));
+    let scene = app.scene(1.6).expect("scene");
+    assert_eq!(scene.frame, f + 1);
+
+    // Selecting a muscle highlights it in the 3D scene.
+    h.state_mut().selected = Some(22);
+    h.run_steps(2);
+    let scene = h.state().scene(1.6).expect("scene");
+    let item = scene
+        .items
+        .iter()
+        .find(|i| i.kind == shoulderlab::scene::ItemKind::Muscle(22))
+        .expect("anterior deltoid");
+    assert!(item.flags.highlighted);
+    assert_eq!(item.colour, shoulderlab::scene::HIGHLIGHT);
+    h.snapshot("app_muscle_selected");
+}
+
+#[test]
+fn keyboard_steps_and_plays() {
+    let mut h = harness();
+    h.state_mut().set_time(1.0);
+    h.run_steps(1);
+    let f = h.state().frame().expect("frame");
+    h.key_press(egui::Key::ArrowRight);
+    h.run_steps(1);
+    assert_eq!(h.state().frame(), Some(f + 1));
+    h.key_press(egui::Key::Space);
+    h.run_steps(1);
+    assert!(h.state().playing);
+    h.key_press(egui::Key::F1);
+    h.run_steps(1);
+    assert!(h.state().help);
+}
+
+#[test]
+fn an_infeasible_setting_shows_its_warning() {
+    let mut h = harness();
+    let mut s = Scenario::default();
+    s.load = LoadInput::Kg(60.0);
+    h.state_mut().set_scenario(s);
+    assert!(h.state_mut().wait_for_solve(SOLVE));
+    h.run_steps(2);
+    let app = h.state();
+    let e = &app.current.as_ref().expect("solved").evaluation;
+    assert!(e.summary.infeasible_frames > 0);
+    let msg = app.error.as_deref().expect("warning");
+    assert!(msg.contains("could not be solved"), "{msg}");
+    assert!(h.query_all_by_label_contains("could not be solved").count() > 0);
+}
+
+#[test]
+fn a_malformed_motion_file_shows_an_error_and_keeps_the_trial() {
+    let dir = std::env::temp_dir().join(format!("shoulderlab-app-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let bad = dir.join("broken.trc");
+    std::fs::write(&bad, "PathFileType\t4\t(X/Y/Z)\tbroken.trc\nnot a header\n").expect("write");
+    let mut h = harness();
+    let before = h.state().settings.scenario.clone();
+    h.state_mut().open_motion_file(&bad);
+    h.run_steps(2);
+    let app = h.state();
+    let msg = app.error.as_deref().expect("error shown");
+    assert!(msg.contains("broken.trc"), "{msg}");
+    assert_eq!(app.settings.scenario, before, "the trial is unchanged");
+    assert!(h.query_all_by_label_contains("cannot open the motion file").count() > 0);
+    assert!(bad.exists(), "the input is not touched");
+    let _ = std::fs::remove_dir_all(&dir);
+}
