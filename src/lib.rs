@@ -33,9 +33,9 @@ pub mod math;
 pub mod model;
 pub mod motion;
 pub mod pipeline;
-pub mod report;
 #[cfg(feature = "gui")]
 pub mod render;
+pub mod report;
 pub mod scene;
 pub mod shaders;
 pub mod solve;

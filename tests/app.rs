@@ -17,7 +17,10 @@ fn harness() -> Harness<'static, ShoulderApp> {
         .with_size([1400.0, 860.0])
         .wgpu()
         .build_eframe(|cc| ShoulderApp::new(cc));
-    assert!(h.state_mut().wait_for_solve(SOLVE), "the first solve finished");
+    assert!(
+        h.state_mut().wait_for_solve(SOLVE),
+        "the first solve finished"
+    );
     h.run_steps(3);
     h
 }
@@ -38,7 +41,11 @@ fn default_screen_and_theta_change() {
         assert_eq!(app.settings.scenario, Scenario::default());
     }
     // The controls a user looks for are there.
-    assert!(h.query_all_by_label_contains("stability multiplier").count() > 0);
+    assert!(
+        h.query_all_by_label_contains("stability multiplier")
+            .count()
+            > 0
+    );
     assert!(h.query_all_by_label_contains("Play").count() > 0);
     h.snapshot("app_default");
 
@@ -51,7 +58,10 @@ fn default_screen_and_theta_change() {
     assert!(h.state_mut().wait_for_solve(SOLVE));
     h.run_steps(3);
     let after = forces(h.state());
-    assert_eq!(h.state().current.as_ref().expect("solved").scenario.theta, 0.4);
+    assert_eq!(
+        h.state().current.as_ref().expect("solved").scenario.theta,
+        0.4
+    );
     let changed = before
         .iter()
         .zip(&after)
@@ -59,7 +69,10 @@ fn default_screen_and_theta_change() {
         .count();
     assert!(changed > 100, "only {changed} forces changed");
     // The previous result stays as the ghost.
-    assert_eq!(h.state().previous.as_ref().expect("ghost").scenario.theta, 1.0);
+    assert_eq!(
+        h.state().previous.as_ref().expect("ghost").scenario.theta,
+        1.0
+    );
     h.snapshot("app_theta_0_4");
 }
 
@@ -146,7 +159,11 @@ fn a_malformed_motion_file_shows_an_error_and_keeps_the_trial() {
     let msg = app.error.as_deref().expect("error shown");
     assert!(msg.contains("broken.trc"), "{msg}");
     assert_eq!(app.settings.scenario, before, "the trial is unchanged");
-    assert!(h.query_all_by_label_contains("cannot open the motion file").count() > 0);
+    assert!(
+        h.query_all_by_label_contains("cannot open the motion file")
+            .count()
+            > 0
+    );
     assert!(bad.exists(), "the input is not touched");
     let _ = std::fs::remove_dir_all(&dir);
 }

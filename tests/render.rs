@@ -104,7 +104,9 @@ fn changing_one_muscle_colour_fails_the_comparison() {
                 ..view(View::Oblique)
             },
         );
-        let diff = base.diff(&changed, snapshot::CHANNEL_THRESHOLD).expect("same size");
+        let diff = base
+            .diff(&changed, snapshot::CHANNEL_THRESHOLD)
+            .expect("same size");
         counts.push((n, diff.differing));
         // An element hidden behind bone or other muscles changes nothing; one that shows at
         // all must be caught.
@@ -116,7 +118,10 @@ fn changing_one_muscle_colour_fails_the_comparison() {
         }
     }
     eprintln!("pixels changed per recoloured element: {counts:?}");
-    assert!(visible >= 30, "only {visible} of 38 elements visible: {counts:?}");
+    assert!(
+        visible >= 30,
+        "only {visible} of 38 elements visible: {counts:?}"
+    );
     assert!(
         caught as f64 >= 0.9 * visible as f64,
         "only {caught} of {visible} visible recoloured elements fail the comparison: {counts:?}"
@@ -147,7 +152,16 @@ fn an_image_sequence_has_one_image_per_sample() {
     // A short synthesized reach written as TRC, then rendered through the CLI.
     let exe = env!("CARGO_BIN_EXE_shoulderlab");
     let ok = std::process::Command::new(exe)
-        .args(["reach", "--azimuth", "0", "--elevation", "0", "--distance", "60", "--out"])
+        .args([
+            "reach",
+            "--azimuth",
+            "0",
+            "--elevation",
+            "0",
+            "--distance",
+            "60",
+            "--out",
+        ])
         .arg(&trc)
         .status()
         .expect("run reach");
@@ -156,11 +170,23 @@ fn an_image_sequence_has_one_image_per_sample() {
     let out = std::process::Command::new(exe)
         .arg("render")
         .arg(&trc)
-        .args(["--load", "1kg", "--frames", "all", "--size", "64x48", "--out-dir"])
+        .args([
+            "--load",
+            "1kg",
+            "--frames",
+            "all",
+            "--size",
+            "64x48",
+            "--out-dir",
+        ])
         .arg(&frames)
         .output()
         .expect("run render");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let motion = shoulderlab::motion::load_motion_file(
         &trc,
         &shoulderlab::motion::landmarks::LandmarkMap::default(),
@@ -191,12 +217,58 @@ fn render_cli_refuses_bad_requests_clearly() {
         assert!(!o.status.success());
         String::from_utf8_lossy(&o.stderr).into_owned()
     };
-    let e = run(&["render", "--azimuth", "0", "--elevation", "0", "--distance", "80", "--size", "big", "--out", "x.png"]);
+    let e = run(&[
+        "render",
+        "--azimuth",
+        "0",
+        "--elevation",
+        "0",
+        "--distance",
+        "80",
+        "--size",
+        "big",
+        "--out",
+        "x.png",
+    ]);
     assert!(e.contains("--size"), "{e}");
-    let e = run(&["render", "--azimuth", "0", "--elevation", "0", "--distance", "80", "--view", "under", "--out", "x.png"]);
+    let e = run(&[
+        "render",
+        "--azimuth",
+        "0",
+        "--elevation",
+        "0",
+        "--distance",
+        "80",
+        "--view",
+        "under",
+        "--out",
+        "x.png",
+    ]);
     assert!(e.contains("--view"), "{e}");
-    let e = run(&["render", "--azimuth", "0", "--elevation", "0", "--distance", "80", "--time", "99", "--out", "x.png"]);
+    let e = run(&[
+        "render",
+        "--azimuth",
+        "0",
+        "--elevation",
+        "0",
+        "--distance",
+        "80",
+        "--time",
+        "99",
+        "--out",
+        "x.png",
+    ]);
     assert!(e.contains("outside the trial"), "{e}");
-    let e = run(&["render", "--azimuth", "0", "--elevation", "0", "--distance", "80", "--frames", "all"]);
+    let e = run(&[
+        "render",
+        "--azimuth",
+        "0",
+        "--elevation",
+        "0",
+        "--distance",
+        "80",
+        "--frames",
+        "all",
+    ]);
     assert!(e.contains("--out-dir"), "{e}");
 }

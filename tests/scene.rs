@@ -9,7 +9,7 @@ use std::collections::HashSet;
 use glam::Vec3;
 use shoulderlab::model::asset::Bone;
 use shoulderlab::scene::{
-    self, BoneMeshes, ColourRange, ColourSource, Colormap, ItemKind, SceneOptions, SceneSource,
+    self, BoneMeshes, Colormap, ColourRange, ColourSource, ItemKind, SceneOptions, SceneSource,
     Shape,
 };
 
@@ -203,7 +203,9 @@ fn picking_finds_the_muscle_under_a_ray() {
     // Some muscles are hidden behind bones or others from this view; many are not.
     assert!(found >= 8, "{found} muscles picked under their own centre");
     // A ray into empty space picks nothing.
-    assert!(s.pick_ray(eye, (eye - Vec3::from(s.camera.target)).normalize()).is_none());
+    assert!(s
+        .pick_ray(eye, (eye - Vec3::from(s.camera.target)).normalize())
+        .is_none());
 }
 
 #[test]

@@ -22,7 +22,10 @@ fn every_shader_validates_and_fits_webgl2() {
         .chain(["prelude.wgsl".to_string()])
         .collect();
     expected.sort();
-    assert_eq!(files, expected, "shaders/ and shoulderlab::shaders::PIPELINES disagree");
+    assert_eq!(
+        files, expected,
+        "shaders/ and shoulderlab::shaders::PIPELINES disagree"
+    );
 
     for (name, _) in PIPELINES {
         let text = source(name).expect("known pipeline");

@@ -554,7 +554,11 @@ impl ShoulderApp {
                 });
                 if ui.button("Export CSV, JSON and STO").clicked() {
                     self.status = match self.export_tables() {
-                        Ok(files) => format!("wrote {} files in {}", files.len(), self.settings.export_dir.display()),
+                        Ok(files) => format!(
+                            "wrote {} files in {}",
+                            files.len(),
+                            self.settings.export_dir.display()
+                        ),
                         Err(e) => format!("export failed: {e}"),
                     };
                     ui.close();
@@ -573,7 +577,10 @@ impl ShoulderApp {
                     };
                     ui.close();
                 }
-                if ui.button("Export image sequence (one PNG per sample)").clicked() {
+                if ui
+                    .button("Export image sequence (one PNG per sample)")
+                    .clicked()
+                {
                     let dir = self.settings.export_dir.join("shoulderlab_frames");
                     self.status = match self.export_sequence(&dir, self.export_size) {
                         Ok(n) => format!("wrote {n} frames to {}", dir.display()),
@@ -638,7 +645,9 @@ impl ShoulderApp {
                 .fixed_decimals(3),
         );
         ui.add(egui::Slider::new(&mut s.subject.mass_kg, 40.0..=150.0).text("mass [kg]"));
-        ui.add(egui::Slider::new(&mut s.subject.strength_nm, 20.0..=150.0).text("strength τS [N·m]"));
+        ui.add(
+            egui::Slider::new(&mut s.subject.strength_nm, 20.0..=150.0).text("strength τS [N·m]"),
+        );
         ui.separator();
         ui.add(
             egui::Slider::new(&mut s.theta, 0.4..=1.0)
@@ -666,8 +675,13 @@ impl ShoulderApp {
         }
         ui.add_enabled_ui(s.file.is_none(), |ui| {
             ui.add(egui::Slider::new(&mut s.azimuth_deg, -45.0..=135.0).text("target azimuth [°]"));
-            ui.add(egui::Slider::new(&mut s.elevation_deg, -30.0..=90.0).text("target elevation [°]"));
-            ui.add(egui::Slider::new(&mut s.distance_pct, 30.0..=100.0).text("target distance [% reach]"));
+            ui.add(
+                egui::Slider::new(&mut s.elevation_deg, -30.0..=90.0).text("target elevation [°]"),
+            );
+            ui.add(
+                egui::Slider::new(&mut s.distance_pct, 30.0..=100.0)
+                    .text("target distance [% reach]"),
+            );
         });
         if let Some(f) = &s.file {
             ui.label(format!("motion file: {}", f.display()));
@@ -680,7 +694,11 @@ impl ShoulderApp {
             })
             .show_ui(ui, |ui| {
                 ui.selectable_value(&mut s.objective, ObjectiveKind::Cubic, "Σ (f/PCSA)³");
-                ui.selectable_value(&mut s.objective, ObjectiveKind::SquaredStress, "Σ (f/PCSA)²");
+                ui.selectable_value(
+                    &mut s.objective,
+                    ObjectiveKind::SquaredStress,
+                    "Σ (f/PCSA)²",
+                );
                 ui.selectable_value(&mut s.objective, ObjectiveKind::SquaredForce, "Σ f²");
             });
         ui.checkbox(&mut s.dynamic, "dynamic loads (off: static)");
@@ -721,7 +739,9 @@ impl ShoulderApp {
         });
         match (m.effort_eq7, m.effort_eq8) {
             (Some(a), Some(b)) => {
-                ui.label(format!("predicted effort (Borg CR-10): eq 7 {a:.1}, eq 8 {b:.1}"));
+                ui.label(format!(
+                    "predicted effort (Borg CR-10): eq 7 {a:.1}, eq 8 {b:.1}"
+                ));
             }
             _ => {
                 ui.label("predicted effort: for synthesized reaches only");
@@ -734,7 +754,11 @@ impl ShoulderApp {
                 format!("{bad} frames not solved (red on the timeline)"),
             );
         } else {
-            ui.label(format!("all {} frames solved; load {:.2} kg", e.frames.len(), m.load_kg));
+            ui.label(format!(
+                "all {} frames solved; load {:.2} kg",
+                e.frames.len(),
+                m.load_kg
+            ));
         }
     }
 
@@ -775,23 +799,33 @@ impl ShoulderApp {
             );
             ui.horizontal(|ui| {
                 let mut on = !disabled[i];
-                if ui.checkbox(&mut on, "").on_hover_text("use this element").changed() {
+                if ui
+                    .checkbox(&mut on, "")
+                    .on_hover_text("use this element")
+                    .changed()
+                {
                     disabled[i] = !on;
                 }
                 let (dot, _) = ui.allocate_exact_size(egui::vec2(10.0, 10.0), egui::Sense::hover());
                 ui.painter().rect_filled(dot, 2.0, c32);
                 let text = format!("{n:2} {}", ELEMENT_NAMES[i]);
-                let r = ui.selectable_label(self.selected == Some(n), text).on_hover_text(format!(
-                    "{}: {force:.0} N, {:.1} % of capacity now; peak {:.1} %",
-                    ELEMENT_NAMES[i],
-                    nmfp * 100.0,
-                    e.summary.peak_nmfp[i] * 100.0
-                ));
+                let r = ui
+                    .selectable_label(self.selected == Some(n), text)
+                    .on_hover_text(format!(
+                        "{}: {force:.0} N, {:.1} % of capacity now; peak {:.1} %",
+                        ELEMENT_NAMES[i],
+                        nmfp * 100.0,
+                        e.summary.peak_nmfp[i] * 100.0
+                    ));
                 if r.hovered() {
                     hovered = Some(n);
                 }
                 if r.clicked() {
-                    self.selected = if self.selected == Some(n) { None } else { Some(n) };
+                    self.selected = if self.selected == Some(n) {
+                        None
+                    } else {
+                        Some(n)
+                    };
                 }
             });
         }
@@ -808,10 +842,7 @@ impl ShoulderApp {
     fn ui_viewport(&mut self, ui: &mut egui::Ui, size: egui::Vec2) {
         let size = egui::vec2(size.x.max(64.0), size.y.max(64.0));
         let ppp = ui.ctx().pixels_per_point();
-        let px = [
-            (size.x * ppp).round() as u32,
-            (size.y * ppp).round() as u32,
-        ];
+        let px = [(size.x * ppp).round() as u32, (size.y * ppp).round() as u32];
         let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
         self.viewport_size = [px[0] as f32, px[1] as f32];
         let Some(scene) = self.scene(size.x / size.y) else {
@@ -874,7 +905,10 @@ impl ShoulderApp {
                 );
             }
             None => {
-                ui.put(rect, egui::Label::new("no GPU: the 3D view is not available"));
+                ui.put(
+                    rect,
+                    egui::Label::new("no GPU: the 3D view is not available"),
+                );
             }
         }
         // Legend and warnings in egui text over the view.
@@ -895,7 +929,11 @@ impl ShoulderApp {
             painter.rect_filled(
                 r,
                 0.0,
-                Color32::from_rgb((c[0] * 255.0) as u8, (c[1] * 255.0) as u8, (c[2] * 255.0) as u8),
+                Color32::from_rgb(
+                    (c[0] * 255.0) as u8,
+                    (c[1] * 255.0) as u8,
+                    (c[2] * 255.0) as u8,
+                ),
             );
         }
         let font = egui::FontId::proportional(11.0);
@@ -906,8 +944,20 @@ impl ShoulderApp {
             font.clone(),
             Color32::DARK_GRAY,
         );
-        painter.text(bar.left_top(), egui::Align2::RIGHT_TOP, format!("{:.0} ", l.hi), font.clone(), Color32::DARK_GRAY);
-        painter.text(bar.left_bottom(), egui::Align2::RIGHT_BOTTOM, format!("{:.0} ", l.lo), font.clone(), Color32::DARK_GRAY);
+        painter.text(
+            bar.left_top(),
+            egui::Align2::RIGHT_TOP,
+            format!("{:.0} ", l.hi),
+            font.clone(),
+            Color32::DARK_GRAY,
+        );
+        painter.text(
+            bar.left_bottom(),
+            egui::Align2::RIGHT_BOTTOM,
+            format!("{:.0} ", l.lo),
+            font.clone(),
+            Color32::DARK_GRAY,
+        );
         for (k, w) in scene.warnings.iter().enumerate() {
             painter.text(
                 rect.left_top() + egui::vec2(6.0, 6.0 + 14.0 * k as f32),
@@ -932,40 +982,50 @@ impl ShoulderApp {
         let h = ((height - 40.0) / 4.0).max(80.0);
         let grey = Color32::from_gray(175);
         let mut new_time = None;
-        let mut cursor_plot = |ui: &mut egui::Ui, id: &str, build: &mut dyn FnMut(&mut egui_plot::PlotUi)| {
-            let r = Plot::new(id)
-                .height(h)
-                .legend(Legend::default())
-                .allow_drag(false)
-                .allow_scroll(false)
-                .show(ui, |p| {
-                    if let Some(phases) = &e.phases {
-                        for (ph, a, b) in phase_spans(t, phases) {
-                            if phase_colour(ph) != Color32::TRANSPARENT {
-                                p.span(egui_plot::Span::new("", a..=b).fill(phase_colour(ph)));
+        let mut cursor_plot =
+            |ui: &mut egui::Ui, id: &str, build: &mut dyn FnMut(&mut egui_plot::PlotUi)| {
+                let r = Plot::new(id)
+                    .height(h)
+                    .legend(Legend::default())
+                    .allow_drag(false)
+                    .allow_scroll(false)
+                    .show(ui, |p| {
+                        if let Some(phases) = &e.phases {
+                            for (ph, a, b) in phase_spans(t, phases) {
+                                if phase_colour(ph) != Color32::TRANSPARENT {
+                                    p.span(egui_plot::Span::new("", a..=b).fill(phase_colour(ph)));
+                                }
                             }
                         }
-                    }
-                    build(p);
-                    p.vline(VLine::new("", cursor).color(Color32::from_rgb(200, 40, 40)));
-                    if p.response().clicked() || p.response().dragged() {
-                        p.pointer_coordinate().map(|c| c.x)
-                    } else {
-                        None
-                    }
-                });
-            if let Some(x) = r.inner {
-                new_time = Some(x);
-            }
-        };
-        let series = |ev: &crate::pipeline::Evaluation, f: &dyn Fn(usize) -> f64| -> Vec<[f64; 2]> {
-            (0..ev.times_s.len()).map(|i| [ev.times_s[i], f(i)]).collect()
-        };
+                        build(p);
+                        p.vline(VLine::new("", cursor).color(Color32::from_rgb(200, 40, 40)));
+                        if p.response().clicked() || p.response().dragged() {
+                            p.pointer_coordinate().map(|c| c.x)
+                        } else {
+                            None
+                        }
+                    });
+                if let Some(x) = r.inner {
+                    new_time = Some(x);
+                }
+            };
+        let series =
+            |ev: &crate::pipeline::Evaluation, f: &dyn Fn(usize) -> f64| -> Vec<[f64; 2]> {
+                (0..ev.times_s.len())
+                    .map(|i| [ev.times_s[i], f(i)])
+                    .collect()
+            };
         ui.label("shoulder torque [N·m] (dynamic solid, static thin)");
         cursor_plot(ui, "torques", &mut |p| {
             if let Some(g) = &ghost {
                 let ge = &g.evaluation;
-                p.line(Line::new("previous", series(ge, &|i| ge.dynamics.dynamic_loads[i].shoulder_torque_nm)).color(grey));
+                p.line(
+                    Line::new(
+                        "previous",
+                        series(ge, &|i| ge.dynamics.dynamic_loads[i].shoulder_torque_nm),
+                    )
+                    .color(grey),
+                );
             }
             let d = &e.dynamics;
             for (k, name, colour) in [
@@ -973,15 +1033,40 @@ impl ShoulderApp {
                 (1, "y", Color32::from_rgb(60, 150, 60)),
                 (2, "z", Color32::from_rgb(60, 90, 200)),
             ] {
-                p.line(Line::new(name, series(e, &|i| d.dynamic_loads[i].shoulder.moment_lab[k])).color(colour));
-                p.line(Line::new("", series(e, &|i| d.static_loads[i].shoulder.moment_lab[k])).color(colour).width(0.5));
+                p.line(
+                    Line::new(
+                        name,
+                        series(e, &|i| d.dynamic_loads[i].shoulder.moment_lab[k]),
+                    )
+                    .color(colour),
+                );
+                p.line(
+                    Line::new("", series(e, &|i| d.static_loads[i].shoulder.moment_lab[k]))
+                        .color(colour)
+                        .width(0.5),
+                );
             }
-            p.line(Line::new("resultant", series(e, &|i| d.dynamic_loads[i].shoulder_torque_nm)).color(Color32::BLACK).width(2.0));
-            p.line(Line::new("", series(e, &|i| d.static_loads[i].shoulder_torque_nm)).color(Color32::BLACK).width(0.7));
+            p.line(
+                Line::new(
+                    "resultant",
+                    series(e, &|i| d.dynamic_loads[i].shoulder_torque_nm),
+                )
+                .color(Color32::BLACK)
+                .width(2.0),
+            );
+            p.line(
+                Line::new("", series(e, &|i| d.static_loads[i].shoulder_torque_nm))
+                    .color(Color32::BLACK)
+                    .width(0.7),
+            );
         });
         let percent = self.settings.percent;
         ui.horizontal(|ui| {
-            ui.label(if percent { "muscle force [% capacity]" } else { "muscle force [N]" });
+            ui.label(if percent {
+                "muscle force [% capacity]"
+            } else {
+                "muscle force [N]"
+            });
             ui.checkbox(&mut self.settings.percent, "%");
         });
         let chosen: Vec<usize> = match self.selected {
@@ -995,22 +1080,37 @@ impl ShoulderApp {
         };
         let value = |ev: &crate::pipeline::Evaluation, i: usize, k: usize| {
             let v = ev.frames[i].nmfp[k];
-            if percent { v * 100.0 } else { v * ev.fmax_n[k] }
+            if percent {
+                v * 100.0
+            } else {
+                v * ev.fmax_n[k]
+            }
         };
         cursor_plot(ui, "muscles", &mut |p| {
             for &k in &chosen {
                 if let Some(g) = &ghost {
                     let ge = &g.evaluation;
-                    p.line(Line::new(format!("{} (previous)", k + 1), series(ge, &|i| value(ge, i, k))).color(grey));
+                    p.line(
+                        Line::new(
+                            format!("{} (previous)", k + 1),
+                            series(ge, &|i| value(ge, i, k)),
+                        )
+                        .color(grey),
+                    );
                 }
-                p.line(Line::new(format!("{} {}", k + 1, ELEMENT_NAMES[k]), series(e, &|i| value(e, i, k))));
+                p.line(Line::new(
+                    format!("{} {}", k + 1, ELEMENT_NAMES[k]),
+                    series(e, &|i| value(e, i, k)),
+                ));
             }
         });
         ui.label("joint contact force [N]");
         cursor_plot(ui, "contacts", &mut |p| {
             let norm = |ev: &crate::pipeline::Evaluation, i: usize, a: usize| {
                 let x = &ev.frames[i].x;
-                if x.len() < a + 3 { return f64::NAN; }
+                if x.len() < a + 3 {
+                    return f64::NAN;
+                }
                 (x[a] * x[a] + x[a + 1] * x[a + 1] + x[a + 2] * x[a + 2]).sqrt()
             };
             if let Some(g) = &ghost {
@@ -1024,7 +1124,9 @@ impl ShoulderApp {
         if let Some(x) = new_time {
             self.set_time(x);
         }
-        ui.label("GH stability: contact force direction in the glenoid plane (shear / compression)");
+        ui.label(
+            "GH stability: contact force direction in the glenoid plane (shear / compression)",
+        );
         let theta = s.scenario.theta;
         let frame = self.frame().unwrap_or(0);
         Plot::new("stability")
@@ -1040,7 +1142,13 @@ impl ShoulderApp {
                         [r * a.sin(), r * a.cos()]
                     })
                     .collect();
-                p.polygon(Polygon::new(format!("stability limit (θ = {theta:.2})"), PlotPoints::from(poly)).fill_color(Color32::from_rgba_unmultiplied(240, 140, 50, 40)));
+                p.polygon(
+                    Polygon::new(
+                        format!("stability limit (θ = {theta:.2})"),
+                        PlotPoints::from(poly),
+                    )
+                    .fill_color(Color32::from_rgba_unmultiplied(240, 140, 50, 40)),
+                );
                 let dir = |ev: &crate::pipeline::Evaluation, i: usize| -> Option<[f64; 2]> {
                     let [c, sup, ant] = ev.frames[i].gh_force_glenoid;
                     (c > 1e-9 && ev.frames[i].status.is_solved()).then(|| [ant / c, sup / c])
@@ -1048,7 +1156,11 @@ impl ShoulderApp {
                 let path: Vec<[f64; 2]> = (0..e.frames.len()).filter_map(|i| dir(e, i)).collect();
                 p.line(Line::new("trial", path).color(Color32::from_rgb(60, 90, 200)));
                 if let Some(pt) = dir(e, frame) {
-                    p.points(egui_plot::Points::new("now", vec![pt]).radius(5.0).color(Color32::from_rgb(200, 40, 40)));
+                    p.points(
+                        egui_plot::Points::new("now", vec![pt])
+                            .radius(5.0)
+                            .color(Color32::from_rgb(200, 40, 40)),
+                    );
                 }
             });
     }
@@ -1064,7 +1176,10 @@ impl ShoulderApp {
             e.times_s.last().copied().unwrap_or(1.0),
         );
         ui.horizontal(|ui| {
-            if ui.button(if self.playing { "Pause" } else { "Play" }).clicked() {
+            if ui
+                .button(if self.playing { "Pause" } else { "Play" })
+                .clicked()
+            {
                 self.playing = !self.playing;
             }
             if ui.button("< step").clicked() {
@@ -1084,7 +1199,11 @@ impl ShoulderApp {
             let mut t = self.time_s;
             let w = (ui.available_width() - 120.0).max(100.0);
             ui.spacing_mut().slider_width = w;
-            let r = ui.add(egui::Slider::new(&mut t, t0..=t1).text("s").fixed_decimals(2));
+            let r = ui.add(
+                egui::Slider::new(&mut t, t0..=t1)
+                    .text("s")
+                    .fixed_decimals(2),
+            );
             if r.changed() {
                 self.set_time(t);
             }
@@ -1095,7 +1214,10 @@ impl ShoulderApp {
             if let Some(phases) = &e.phases {
                 for (ph, a, b) in phase_spans(&e.times_s, phases) {
                     painter.rect_filled(
-                        egui::Rect::from_min_max(egui::pos2(x(a), rect.bottom() - 4.0), egui::pos2(x(b), rect.bottom())),
+                        egui::Rect::from_min_max(
+                            egui::pos2(x(a), rect.bottom() - 4.0),
+                            egui::pos2(x(b), rect.bottom()),
+                        ),
                         0.0,
                         phase_colour(ph).gamma_multiply(3.0),
                     );
@@ -1113,7 +1235,12 @@ impl ShoulderApp {
         });
         if let Some(phases) = &e.phases {
             if let Some(f) = self.frame() {
-                ui.label(format!("frame {} of {} — {:?}", f + 1, e.frames.len(), phases[f]));
+                ui.label(format!(
+                    "frame {} of {} — {:?}",
+                    f + 1,
+                    e.frames.len(),
+                    phases[f]
+                ));
             }
         }
     }
@@ -1137,33 +1264,40 @@ impl ShoulderApp {
                         chosen = Some(dir.join(&typed_now));
                     }
                 });
-                egui::ScrollArea::vertical().max_height(300.0).show(ui, |ui| {
-                    if let Some(parent) = dir.parent() {
-                        if ui.button(".. (up)").clicked() {
-                            next_dir = Some(parent.to_path_buf());
-                        }
-                    }
-                    let mut entries: Vec<(bool, PathBuf)> = std::fs::read_dir(&dir)
-                        .map(|rd| {
-                            rd.filter_map(|e| e.ok())
-                                .map(|e| (e.path().is_dir(), e.path()))
-                                .collect()
-                        })
-                        .unwrap_or_default();
-                    entries.sort();
-                    for (is_dir, p) in entries {
-                        let name = p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-                        if is_dir {
-                            if ui.button(format!("{name}/")).clicked() {
-                                next_dir = Some(p.clone());
+                egui::ScrollArea::vertical()
+                    .max_height(300.0)
+                    .show(ui, |ui| {
+                        if let Some(parent) = dir.parent() {
+                            if ui.button(".. (up)").clicked() {
+                                next_dir = Some(parent.to_path_buf());
                             }
-                        } else if ["trc", "c3d", "csv"].iter().any(|x| name.to_lowercase().ends_with(x))
-                            && ui.button(&name).clicked()
-                        {
-                            chosen = Some(p.clone());
                         }
-                    }
-                });
+                        let mut entries: Vec<(bool, PathBuf)> = std::fs::read_dir(&dir)
+                            .map(|rd| {
+                                rd.filter_map(|e| e.ok())
+                                    .map(|e| (e.path().is_dir(), e.path()))
+                                    .collect()
+                            })
+                            .unwrap_or_default();
+                        entries.sort();
+                        for (is_dir, p) in entries {
+                            let name = p
+                                .file_name()
+                                .map(|n| n.to_string_lossy().into_owned())
+                                .unwrap_or_default();
+                            if is_dir {
+                                if ui.button(format!("{name}/")).clicked() {
+                                    next_dir = Some(p.clone());
+                                }
+                            } else if ["trc", "c3d", "csv"]
+                                .iter()
+                                .any(|x| name.to_lowercase().ends_with(x))
+                                && ui.button(&name).clicked()
+                            {
+                                chosen = Some(p.clone());
+                            }
+                        }
+                    });
             });
         if let Some(p) = chosen {
             self.file_dialog = None;
@@ -1200,4 +1334,3 @@ pub fn run_native() -> Result<(), String> {
         )
     })
 }
-

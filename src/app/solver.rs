@@ -168,7 +168,8 @@ impl SolveCore {
                 p.set_load(trial.load);
             }
             if p.trial().params != trial.params {
-                p.set_params(trial.params.clone()).map_err(|e| e.to_string())?;
+                p.set_params(trial.params.clone())
+                    .map_err(|e| e.to_string())?;
             }
         } else {
             self.pipeline = Some(Pipeline::new(trial.clone()).map_err(|e| e.to_string())?);

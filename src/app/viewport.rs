@@ -12,7 +12,12 @@ use crate::scene::Scene;
 /// GPU state of the viewport.
 pub struct Viewport {
     renderer: Renderer,
-    colour: Option<(wgpu::Texture, wgpu::TextureView, wgpu::TextureView, [u32; 2])>,
+    colour: Option<(
+        wgpu::Texture,
+        wgpu::TextureView,
+        wgpu::TextureView,
+        [u32; 2],
+    )>,
     texture_id: Option<egui::TextureId>,
 }
 

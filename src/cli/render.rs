@@ -11,7 +11,7 @@ use shoulderlab::motion::reach::Phase;
 use shoulderlab::pipeline::{Evaluation, Pipeline};
 use shoulderlab::render::Offscreen;
 use shoulderlab::scene::{
-    self, meshio, BoneMeshes, ColourSource, Colormap, SceneOptions, SceneSource, View,
+    self, meshio, BoneMeshes, Colormap, ColourSource, SceneOptions, SceneSource, View,
 };
 
 use crate::TrialArgs;
@@ -151,7 +151,10 @@ pub fn render(a: &RenderArgs) -> Result<()> {
     for out in [&a.out, &a.video].into_iter().flatten() {
         if let Some(input) = &a.trial.file {
             if crate::same_file(out, input) {
-                bail!("{} is the input motion file; choose another output", out.display());
+                bail!(
+                    "{} is the input motion file; choose another output",
+                    out.display()
+                );
             }
         }
     }
@@ -167,7 +170,9 @@ pub fn render(a: &RenderArgs) -> Result<()> {
             .split_once('=')
             .with_context(|| format!("--bone-mesh {spec:?}: write BONE=FILE"))?;
         let bone = bone_by_name(name).with_context(|| {
-            format!("--bone-mesh {spec:?}: bones are thorax, clavicle, scapula, humerus, forearm, hand")
+            format!(
+                "--bone-mesh {spec:?}: bones are thorax, clavicle, scapula, humerus, forearm, hand"
+            )
         })?;
         let mesh = meshio::read_mesh(Path::new(file), a.mesh_units)?;
         bones.set(bone, mesh);
@@ -247,12 +252,20 @@ pub fn render(a: &RenderArgs) -> Result<()> {
             .arg(format!("{rate:.6}"))
             .arg("-i")
             .arg(dir.join("frame_%05d.png"))
-            .args(["-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p"])
+            .args([
+                "-vf",
+                "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                "-pix_fmt",
+                "yuv420p",
+            ])
             .arg(video)
             .status()
             .context("cannot start ffmpeg")?;
         if !status.success() {
-            bail!("ffmpeg failed ({status}); the frames are in {}", dir.display());
+            bail!(
+                "ffmpeg failed ({status}); the frames are in {}",
+                dir.display()
+            );
         }
         println!("wrote {} ({rate:.2} frames/s)", video.display());
         if a.out_dir.is_none() {

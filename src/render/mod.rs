@@ -381,7 +381,8 @@ impl Renderer {
     ) {
         let cam = &scene.camera;
         let eye = cam.eye();
-        let light = (glam::Vec3::new(0.35, 0.8, 0.9) + (eye - glam::Vec3::from(cam.target)).normalize_or_zero() * 0.6)
+        let light = (glam::Vec3::new(0.35, 0.8, 0.9)
+            + (eye - glam::Vec3::from(cam.target)).normalize_or_zero() * 0.6)
             .normalize_or(glam::Vec3::Z);
         let mut g = [0f32; GLOBALS_FLOATS];
         g[..16].copy_from_slice(&cam.clip_from_world(aspect).to_cols_array());
@@ -671,12 +672,7 @@ impl Offscreen {
         let t = targets
             .as_ref()
             .ok_or_else(|| RenderError::Readback("no render targets".into()))?;
-        renderer.prepare(
-            &gpu.device,
-            &gpu.queue,
-            scene,
-            width as f32 / height as f32,
-        );
+        renderer.prepare(&gpu.device, &gpu.queue, scene, width as f32 / height as f32);
         let view = t.colour.create_view(&Default::default());
         let mut encoder = gpu
             .device

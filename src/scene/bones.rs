@@ -62,7 +62,13 @@ fn thorax(model: &Model) -> Mesh {
     };
     let s = model.scale as f32;
     let mut out = Mesh::default();
-    let (c7, t8, l5, ij, px) = (m.get("C7"), m.get("T8"), m.get("L5S1"), m.get("IJ"), m.get("PX"));
+    let (c7, t8, l5, ij, px) = (
+        m.get("C7"),
+        m.get("T8"),
+        m.get("L5S1"),
+        m.get("IJ"),
+        m.get("PX"),
+    );
     // Spine: a rod with vertebral bodies every ~3 cm from C7 to L5/S1.
     let spine = [c7, t8, l5];
     out.append(&mesh::tube(&spine, 0.006 * s, 8));
@@ -70,7 +76,10 @@ fn thorax(model: &Model) -> Mesh {
     for w in spine.windows(2) {
         let n = (w[0].distance(w[1]) / (0.03 * s)).ceil().max(1.0) as usize;
         for k in 0..n {
-            along.push((w[0].lerp(w[1], k as f32 / n as f32), (w[1] - w[0]).normalize_or(V3::Z)));
+            along.push((
+                w[0].lerp(w[1], k as f32 / n as f32),
+                (w[1] - w[0]).normalize_or(V3::Z),
+            ));
         }
     }
     for (i, (p, dir)) in along.iter().enumerate() {
@@ -163,7 +172,13 @@ fn scapula(model: &Model) -> Mesh {
         bone: Bone::Scapula,
     };
     let s = model.scale as f32;
-    let (sa, ts, ai, aa, ac) = (m.get("SA"), m.get("TS"), m.get("AI"), m.get("AA"), m.get("ACJ"));
+    let (sa, ts, ai, aa, ac) = (
+        m.get("SA"),
+        m.get("TS"),
+        m.get("AI"),
+        m.get("AA"),
+        m.get("ACJ"),
+    );
     let (gc, cor, gh) = (m.get("glenoid_centre"), m.get("coracoid"), m.get("GH"));
     let mut out = Mesh::default();
     // Blade: medial border SA–TS–AI, lateral border AI → neck of the glenoid, superior border
@@ -190,7 +205,13 @@ fn scapula(model: &Model) -> Mesh {
         8,
     ));
     out.append(&mesh::plate(
-        &[ts, spine_mid, aa, flat(aa.lerp(gc, 0.5)), flat(ts.lerp(gc, 0.4))],
+        &[
+            ts,
+            spine_mid,
+            aa,
+            flat(aa.lerp(gc, 0.5)),
+            flat(ts.lerp(gc, 0.4)),
+        ],
         (aa - ts).cross(back).normalize_or(V3::Z),
         0.003 * s,
     ));
@@ -211,7 +232,11 @@ fn scapula(model: &Model) -> Mesh {
     // Glenoid cup facing the humeral head.
     let face = (gh - gc).normalize_or(V3::X);
     out.append(&mesh::cup(gc, face, 0.014 * s, 0.003 * s, 16));
-    out.append(&mesh::tube(&[neck, gc - face * 0.004 * s], 0.007 * s, SIDES));
+    out.append(&mesh::tube(
+        &[neck, gc - face * 0.004 * s],
+        0.007 * s,
+        SIDES,
+    ));
     out
 }
 

@@ -149,7 +149,11 @@ impl RgbaImage {
         }
         let mut differing = 0;
         let mut max_channel = 0u8;
-        for (a, b) in self.pixels.chunks_exact(4).zip(other.pixels.chunks_exact(4)) {
+        for (a, b) in self
+            .pixels
+            .chunks_exact(4)
+            .zip(other.pixels.chunks_exact(4))
+        {
             let d = (0..4).map(|k| a[k].abs_diff(b[k])).max().unwrap_or(0);
             max_channel = max_channel.max(d);
             if d > threshold {

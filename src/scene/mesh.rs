@@ -169,7 +169,12 @@ pub fn ring_tube(points: &[V3], radius: f32, sides: usize) -> Mesh {
 
 /// A UV sphere of `radius` [m] about `centre`.
 pub fn sphere(centre: V3, radius: f32, rings: usize, segments: usize) -> Mesh {
-    ellipsoid(centre, [V3::X * radius, V3::Y * radius, V3::Z * radius], rings, segments)
+    ellipsoid(
+        centre,
+        [V3::X * radius, V3::Y * radius, V3::Z * radius],
+        rings,
+        segments,
+    )
 }
 
 /// An ellipsoid with semi-axis vectors `axes` (orthogonal) about `centre`.
@@ -185,7 +190,11 @@ pub fn ellipsoid(centre: V3, axes: [V3; 3], rings: usize, segments: usize) -> Me
         let theta = std::f32::consts::PI * i as f32 / rings as f32;
         for j in 0..=segments {
             let phi = std::f32::consts::TAU * j as f32 / segments as f32;
-            let (x, y, z) = (theta.sin() * phi.cos(), theta.sin() * phi.sin(), theta.cos());
+            let (x, y, z) = (
+                theta.sin() * phi.cos(),
+                theta.sin() * phi.sin(),
+                theta.cos(),
+            );
             let p = axes[0] * x + axes[1] * y + axes[2] * z;
             // Normal of an ellipsoid: gradient of Σ (p·a_k / |a_k|²)².
             let n = inv[0] * x + inv[1] * y + inv[2] * z;
@@ -306,7 +315,12 @@ pub fn plate(outline: &[V3], normal: V3, thickness: f32) -> Mesh {
 /// A disc (a flat cylinder) of `radius` centred at `centre` facing `normal`, `depth` thick.
 pub fn disc(centre: V3, normal: V3, radius: f32, depth: f32, sides: usize) -> Mesh {
     let n = normal.normalize_or(V3::Z);
-    cylinder(centre - n * depth * 0.5, centre + n * depth * 0.5, radius, sides)
+    cylinder(
+        centre - n * depth * 0.5,
+        centre + n * depth * 0.5,
+        radius,
+        sides,
+    )
 }
 
 /// A shallow cup (a spherical cap, open side along `normal`): `radius` across, `depth` deep,
@@ -340,7 +354,13 @@ pub fn cup(centre: V3, normal: V3, radius: f32, depth: f32, sides: usize) -> Mes
         }
     }
     // Back of the cup.
-    let back = disc(centre - n * depth * 1.2, n, radius * 0.9, depth * 0.8, sides);
+    let back = disc(
+        centre - n * depth * 1.2,
+        n,
+        radius * 0.9,
+        depth * 0.8,
+        sides,
+    );
     mesh.append(&back);
     mesh
 }

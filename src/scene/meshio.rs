@@ -81,7 +81,11 @@ pub fn read_mesh(path: &Path, scale: f32) -> Result<Mesh, MeshFileError> {
     if mesh.indices.is_empty() {
         return Err(fmt("the mesh has no triangles".into()));
     }
-    if let Some(bad) = mesh.positions.iter().position(|p| !p.iter().all(|c| c.is_finite())) {
+    if let Some(bad) = mesh
+        .positions
+        .iter()
+        .position(|p| !p.iter().all(|c| c.is_finite()))
+    {
         return Err(fmt(format!("vertex {} is not a finite number", bad + 1)));
     }
     for p in &mut mesh.positions {
@@ -100,9 +104,8 @@ pub fn parse_stl(bytes: &[u8]) -> Result<Mesh, String> {
             .map(|s| s.contains("facet") || s.contains("endsolid"))
             .unwrap_or(false);
     if ascii {
-        let text = std::str::from_utf8(bytes).map_err(|e| {
-            format!("ASCII STL is not valid UTF-8 at byte {}", e.valid_up_to())
-        })?;
+        let text = std::str::from_utf8(bytes)
+            .map_err(|e| format!("ASCII STL is not valid UTF-8 at byte {}", e.valid_up_to()))?;
         let mut mesh = Mesh::default();
         for (n, line) in text.lines().enumerate() {
             let mut it = line.split_whitespace();

@@ -26,7 +26,7 @@ use std::sync::Arc;
 use glam::{Mat4, Vec3 as V3};
 
 pub use camera::{OrbitCamera, View};
-pub use colormap::{ColourRange, ColourSource, Colormap, Rgba};
+pub use colormap::{Colormap, ColourRange, ColourSource, Rgba};
 pub use mesh::Mesh;
 
 use crate::model::asset::{Bone, WrapKind};
@@ -263,7 +263,9 @@ pub enum SceneError {
     #[error("the trial has no frames to draw")]
     Empty,
     /// The requested time is outside the trial.
-    #[error("time {time_s} s is outside the trial ({start_s:.3}–{end_s:.3} s); pick a time inside it")]
+    #[error(
+        "time {time_s} s is outside the trial ({start_s:.3}–{end_s:.3} s); pick a time inside it"
+    )]
     TimeOutside {
         /// Asked for [s].
         time_s: f64,
@@ -512,11 +514,7 @@ pub fn build(src: &SceneSource, f: usize, options: &SceneOptions) -> Result<Scen
             colour = *c;
         }
         let highlighted = options.highlight == Some(el.number);
-        let mesh = mesh::tube(
-            &pts,
-            if highlighted { radius * 1.6 } else { radius },
-            8,
-        );
+        let mesh = mesh::tube(&pts, if highlighted { radius * 1.6 } else { radius }, 8);
         let id = ItemId(100 + el.number as u32);
         if options.labels {
             if let Some(mid) = pts.get(pts.len() / 2) {

@@ -173,9 +173,7 @@ pub fn annotate(img: &mut RgbaImage, scene: &Scene) {
     }
     let (w, h) = (img.width as f32, img.height as f32);
     for label in &scene.labels {
-        let (x, y, visible) = scene
-            .camera
-            .project(glam::Vec3::from(label.anchor), w, h);
+        let (x, y, visible) = scene.camera.project(glam::Vec3::from(label.anchor), w, h);
         if visible {
             draw_text(img, x as i64 + 3, y as i64 - 3, &label.text, scale, ink);
         }

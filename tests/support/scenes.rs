@@ -7,7 +7,13 @@ use shoulderlab::motion::reach::Target;
 use shoulderlab::pipeline::{Evaluation, Load, Pipeline, Trial};
 
 /// A solved reach: (pipeline, evaluation).
-pub fn reach(subject: &str, azimuth: f64, elevation: f64, distance: f64, load_pct: f64) -> (Pipeline, Evaluation) {
+pub fn reach(
+    subject: &str,
+    azimuth: f64,
+    elevation: f64,
+    distance: f64,
+    load_pct: f64,
+) -> (Pipeline, Evaluation) {
     let subject = Subject::preset(subject).expect("preset");
     let trial = Trial::reach(
         subject,
