@@ -2,22 +2,34 @@
 //! text, no GPU types, so that a CPU-only test can validate them with naga.
 //!
 //! Each pipeline's file is appended to `shaders/prelude.wgsl` (the shared `Globals` uniform
-//! and sRGB helpers). Entry points are `vs_main` and `fs_main`.
+//! and sRGB helpers) and, for the triangle pipelines, `shaders/mesh_vertex.wgsl`. Entry points are `vs_main` and `fs_main`.
 
 /// The shared prelude.
 pub const PRELUDE: &str = include_str!("../shaders/prelude.wgsl");
 
-/// (pipeline name, its WGSL file's text), one file per pipeline.
-pub const PIPELINES: [(&str, &str); 3] = [
-    ("mesh", include_str!("../shaders/mesh.wgsl")),
-    ("translucent", include_str!("../shaders/translucent.wgsl")),
-    ("line", include_str!("../shaders/line.wgsl")),
+/// The vertex stage shared by the pipelines that draw `MeshVertex` triangles.
+pub const MESH_VERTEX: &str = include_str!("../shaders/mesh_vertex.wgsl");
+
+/// (pipeline name, its WGSL file's text, whether it uses [`MESH_VERTEX`]), one file per
+/// pipeline.
+pub const PIPELINES: [(&str, &str, bool); 3] = [
+    ("mesh", include_str!("../shaders/mesh.wgsl"), true),
+    (
+        "translucent",
+        include_str!("../shaders/translucent.wgsl"),
+        true,
+    ),
+    ("line", include_str!("../shaders/line.wgsl"), false),
 ];
 
-/// The full source of a pipeline's shader (prelude + file), or None for an unknown name.
+/// The full source of a pipeline's shader (prelude, the shared vertex stage where used, the
+/// pipeline's file), or None for an unknown name.
 pub fn source(pipeline: &str) -> Option<String> {
     PIPELINES
         .iter()
-        .find(|(name, _)| *name == pipeline)
-        .map(|(_, text)| format!("{PRELUDE}\n{text}"))
+        .find(|(name, _, _)| *name == pipeline)
+        .map(|(_, text, mesh)| {
+            let vertex = if *mesh { MESH_VERTEX } else { "" };
+            format!("{PRELUDE}\n{vertex}\n{text}")
+        })
 }

@@ -132,8 +132,10 @@ fn keyboard_steps_and_plays() {
 #[test]
 fn an_infeasible_setting_shows_its_warning() {
     let mut h = harness();
-    let mut s = Scenario::default();
-    s.load = LoadInput::Kg(60.0);
+    let s = Scenario {
+        load: LoadInput::Kg(60.0),
+        ..Scenario::default()
+    };
     h.state_mut().set_scenario(s);
     assert!(h.state_mut().wait_for_solve(SOLVE));
     h.run_steps(2);

@@ -10,7 +10,7 @@ mod snapshot;
 
 use shoulderlab::pipeline::{Evaluation, Pipeline};
 use shoulderlab::render::Offscreen;
-use shoulderlab::scene::{self, BoneMeshes, SceneOptions, SceneSource, View};
+use shoulderlab::scene::{self, BoneMeshes, SceneOptions, View};
 
 const W: u32 = 320;
 const H: u32 = 240;
@@ -26,12 +26,7 @@ fn hold_image(
     options: SceneOptions,
 ) -> shoulderlab::scene::image::RgbaImage {
     let bones = BoneMeshes::procedural(p.model());
-    let src = SceneSource {
-        model: p.model(),
-        evaluation: e,
-        bones: &bones,
-        stability_multiplier: p.trial().params.stability_multiplier,
-    };
+    let src = scenes::source(p, e, &bones);
     let options = SceneOptions {
         aspect: W as f32 / H as f32,
         ..options
@@ -209,66 +204,27 @@ fn an_image_sequence_has_one_image_per_sample() {
 #[test]
 fn render_cli_refuses_bad_requests_clearly() {
     let exe = env!("CARGO_BIN_EXE_shoulderlab");
-    let run = |args: &[&str]| {
+    // A reach target plus the options under test: each must fail with a message naming them.
+    let refused = |extra: &[&str], expect: &str| {
         let o = std::process::Command::new(exe)
-            .args(args)
+            .args([
+                "render",
+                "--azimuth",
+                "0",
+                "--elevation",
+                "0",
+                "--distance",
+                "80",
+            ])
+            .args(extra)
             .output()
             .expect("run");
-        assert!(!o.status.success());
-        String::from_utf8_lossy(&o.stderr).into_owned()
+        assert!(!o.status.success(), "{extra:?} succeeded");
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert!(e.contains(expect), "{extra:?}: {e}");
     };
-    let e = run(&[
-        "render",
-        "--azimuth",
-        "0",
-        "--elevation",
-        "0",
-        "--distance",
-        "80",
-        "--size",
-        "big",
-        "--out",
-        "x.png",
-    ]);
-    assert!(e.contains("--size"), "{e}");
-    let e = run(&[
-        "render",
-        "--azimuth",
-        "0",
-        "--elevation",
-        "0",
-        "--distance",
-        "80",
-        "--view",
-        "under",
-        "--out",
-        "x.png",
-    ]);
-    assert!(e.contains("--view"), "{e}");
-    let e = run(&[
-        "render",
-        "--azimuth",
-        "0",
-        "--elevation",
-        "0",
-        "--distance",
-        "80",
-        "--time",
-        "99",
-        "--out",
-        "x.png",
-    ]);
-    assert!(e.contains("outside the trial"), "{e}");
-    let e = run(&[
-        "render",
-        "--azimuth",
-        "0",
-        "--elevation",
-        "0",
-        "--distance",
-        "80",
-        "--frames",
-        "all",
-    ]);
-    assert!(e.contains("--out-dir"), "{e}");
+    refused(&["--size", "big", "--out", "x.png"], "--size");
+    refused(&["--view", "under", "--out", "x.png"], "--view");
+    refused(&["--time", "99", "--out", "x.png"], "outside the trial");
+    refused(&["--frames", "all"], "--out-dir");
 }

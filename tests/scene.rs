@@ -9,8 +9,7 @@ use std::collections::HashSet;
 use glam::Vec3;
 use shoulderlab::model::asset::Bone;
 use shoulderlab::scene::{
-    self, BoneMeshes, Colormap, ColourRange, ColourSource, ItemKind, SceneOptions, SceneSource,
-    Shape,
+    self, BoneMeshes, Colormap, ColourRange, ColourSource, ItemKind, SceneOptions, Shape,
 };
 
 fn v(p: shoulderlab::math::Vec3) -> Vec3 {
@@ -22,12 +21,7 @@ fn a_hold_frame_has_every_item_once_and_colours_follow_the_map() {
     let (p, e) = support::reach("male-mean", 0.0, 35.0, 85.0, 25.0);
     let model = p.model();
     let bones = BoneMeshes::procedural(model);
-    let src = SceneSource {
-        model,
-        evaluation: &e,
-        bones: &bones,
-        stability_multiplier: 1.0,
-    };
+    let src = support::source(&p, &e, &bones);
     let options = SceneOptions {
         wrap_surfaces: true,
         labels: true,
@@ -93,12 +87,7 @@ fn colours_follow_the_map_for_given_values_and_sources() {
     let (p, e) = support::reach("female-mean", 45.0, 35.0, 85.0, 25.0);
     let model = p.model();
     let bones = BoneMeshes::procedural(model);
-    let src = SceneSource {
-        model,
-        evaluation: &e,
-        bones: &bones,
-        stability_multiplier: 1.0,
-    };
+    let src = support::source(&p, &e, &bones);
     let range = ColourRange { lo: 0.0, hi: 200.0 };
     let s = scene::build(
         &src,
@@ -177,12 +166,7 @@ fn picking_finds_the_muscle_under_a_ray() {
     let (p, e) = support::reach("male-mean", 0.0, 35.0, 85.0, 25.0);
     let model = p.model();
     let bones = BoneMeshes::procedural(model);
-    let src = SceneSource {
-        model,
-        evaluation: &e,
-        bones: &bones,
-        stability_multiplier: 1.0,
-    };
+    let src = support::source(&p, &e, &bones);
     let s = scene::build(&src, 90, &SceneOptions::default()).expect("scene");
     // From the camera towards the centre of each muscle's tube.
     let eye = s.camera.eye();

@@ -18,8 +18,8 @@ fn every_shader_validates_and_fits_webgl2() {
     files.sort();
     let mut expected: Vec<String> = PIPELINES
         .iter()
-        .map(|(n, _)| format!("{n}.wgsl"))
-        .chain(["prelude.wgsl".to_string()])
+        .map(|(n, _, _)| format!("{n}.wgsl"))
+        .chain(["prelude.wgsl".to_string(), "mesh_vertex.wgsl".to_string()])
         .collect();
     expected.sort();
     assert_eq!(
@@ -27,7 +27,7 @@ fn every_shader_validates_and_fits_webgl2() {
         "shaders/ and shoulderlab::shaders::PIPELINES disagree"
     );
 
-    for (name, _) in PIPELINES {
+    for (name, _, _) in PIPELINES {
         let text = source(name).expect("known pipeline");
         let module = naga::front::wgsl::parse_str(&text)
             .unwrap_or_else(|e| panic!("{name}.wgsl: {}", e.emit_to_string(&text)));

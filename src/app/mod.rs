@@ -91,8 +91,10 @@ pub struct ShoulderApp {
     pub playing: bool,
     /// Selected muscle (Appendix F number).
     pub selected: Option<usize>,
-    /// Muscle under the cursor (3D view or list).
+    /// Muscle under the cursor in the 3D view.
     pub hovered: Option<usize>,
+    /// Muscle under the cursor in the list.
+    pub hovered_in_list: Option<usize>,
     /// Muscle list filter.
     pub search: String,
     /// Muscle list order.
@@ -137,6 +139,7 @@ impl ShoulderApp {
             playing: false,
             selected: None,
             hovered: None,
+            hovered_in_list: None,
             search: String::new(),
             sort: MuscleSort::PeakForce,
             help: false,
@@ -287,7 +290,7 @@ impl ShoulderApp {
             view: self.settings.view,
             camera: self.camera,
             aspect,
-            highlight: self.hovered.or(self.selected),
+            highlight: self.hovered.or(self.hovered_in_list).or(self.selected),
             ..SceneOptions::default()
         };
         scene::build_at_time(&src, self.time_s, &options).ok()
@@ -639,6 +642,12 @@ impl ShoulderApp {
                     }
                 }
             });
+        ui.horizontal(|ui| {
+            use crate::model::subject::Sex;
+            ui.label("sex");
+            ui.radio_value(&mut s.subject.sex, Sex::Female, "female");
+            ui.radio_value(&mut s.subject.sex, Sex::Male, "male");
+        });
         ui.add(
             egui::Slider::new(&mut s.subject.stature_m, 1.4..=2.1)
                 .text("stature [m]")
@@ -702,6 +711,16 @@ impl ShoulderApp {
                 ui.selectable_value(&mut s.objective, ObjectiveKind::SquaredForce, "Σ f²");
             });
         ui.checkbox(&mut s.dynamic, "dynamic loads (off: static)");
+        ui.horizontal(|ui| {
+            use crate::model::rhythm::AlphaCForm;
+            ui.label("rhythm α_c");
+            ui.radio_value(&mut s.alpha_c, AlphaCForm::Decision, "decision");
+            ui.radio_value(&mut s.alpha_c, AlphaCForm::Literal, "literal");
+        })
+        .response
+        .on_hover_text(
+            "the two readings of the clavicle factor of the shoulder rhythm (MODEL.md 4.3)",
+        );
         // A slider that is being dragged re-solves on every change: each request supersedes
         // the one before.
         self.set_scenario(s);
@@ -810,7 +829,7 @@ impl ShoulderApp {
                 ui.painter().rect_filled(dot, 2.0, c32);
                 let text = format!("{n:2} {}", ELEMENT_NAMES[i]);
                 let r = ui
-                    .selectable_label(self.selected == Some(n), text)
+                    .selectable_label(self.selected == Some(n) || self.hovered == Some(n), text)
                     .on_hover_text(format!(
                         "{}: {force:.0} N, {:.1} % of capacity now; peak {:.1} %",
                         ELEMENT_NAMES[i],
@@ -829,9 +848,7 @@ impl ShoulderApp {
                 }
             });
         }
-        if hovered.is_some() {
-            self.hovered = hovered;
-        }
+        self.hovered_in_list = hovered;
         if disabled != self.settings.scenario.disabled {
             let mut sc = self.settings.scenario.clone();
             sc.disabled = disabled;

@@ -52,6 +52,9 @@ pub struct Scenario {
     pub disabled: Vec<bool>,
     /// Solve against the dynamic loads (false: static).
     pub dynamic: bool,
+    /// Clavicle α_c form of the rhythm (MODEL.md §4.3).
+    #[serde(default)]
+    pub alpha_c: AlphaCForm,
 }
 
 impl Default for Scenario {
@@ -75,6 +78,7 @@ impl Default for Scenario {
             objective: ObjectiveKind::Cubic,
             disabled: vec![false; 38],
             dynamic: true,
+            alpha_c: AlphaCForm::Decision,
         }
     }
 }
@@ -109,7 +113,7 @@ impl Scenario {
                 LoadInput::Percent(p) => Load::PercentOfStrength(p),
             },
             params,
-            alpha_c: AlphaCForm::Decision,
+            alpha_c: self.alpha_c,
             dynamic: self.dynamic,
         }
     }
@@ -133,7 +137,7 @@ pub struct Solved {
 /// Keeps a pipeline between jobs and a model per subject.
 pub struct SolveCore {
     pipeline: Option<Pipeline>,
-    model: Option<(Subject, Arc<Model>, Arc<BoneMeshes>)>,
+    model: Option<(Subject, AlphaCForm, Arc<Model>, Arc<BoneMeshes>)>,
 }
 
 impl Default for SolveCore {
@@ -184,7 +188,9 @@ impl SolveCore {
             }
         };
         let (model, bones) = match &self.model {
-            Some((s, m, b)) if *s == trial.subject => (m.clone(), b.clone()),
+            Some((s, a, m, b)) if *s == trial.subject && *a == trial.alpha_c => {
+                (m.clone(), b.clone())
+            }
             _ => {
                 let asset = ModelAsset::default_asset().map_err(|e| e.to_string())?;
                 let scale = trial.subject.scale_factor(&asset);
@@ -194,7 +200,12 @@ impl SolveCore {
                 });
                 let bones = Arc::new(BoneMeshes::procedural(&m));
                 let m = Arc::new(m);
-                self.model = Some((trial.subject.clone(), m.clone(), bones.clone()));
+                self.model = Some((
+                    trial.subject.clone(),
+                    trial.alpha_c,
+                    m.clone(),
+                    bones.clone(),
+                ));
                 (m, bones)
             }
         };

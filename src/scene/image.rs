@@ -75,9 +75,9 @@ impl RgbaImage {
         }
         let i = 4 * (y as usize * self.width as usize + x as usize);
         let a = u32::from(rgba[3]);
-        for k in 0..3 {
-            let (src, dst) = (u32::from(rgba[k]), u32::from(self.pixels[i + k]));
-            self.pixels[i + k] = ((src * a + dst * (255 - a) + 127) / 255) as u8;
+        for (dst, src) in self.pixels[i..i + 3].iter_mut().zip(rgba) {
+            let (s, d) = (u32::from(src), u32::from(*dst));
+            *dst = ((s * a + d * (255 - a) + 127) / 255) as u8;
         }
         self.pixels[i + 3] = 255;
     }

@@ -11,26 +11,8 @@ use glam::Vec3 as V3;
 
 use super::mesh::Mesh;
 
-/// A mesh file that could not be used.
-#[derive(Debug, thiserror::Error)]
-pub enum MeshFileError {
-    /// File system.
-    #[error("{file}: cannot read: {source}")]
-    Io {
-        /// File.
-        file: String,
-        /// Cause.
-        source: std::io::Error,
-    },
-    /// Content.
-    #[error("{file}: {message}")]
-    Format {
-        /// File.
-        file: String,
-        /// What is wrong and where.
-        message: String,
-    },
-}
+/// A mesh file that could not be used (the VTP reader's error, shared by every format).
+pub use crate::model::vtp::MeshError as MeshFileError;
 
 /// Read a mesh by extension (.vtp, .stl, .obj), scaling coordinates by `scale` (metres per file
 /// unit: 1 for OpenSim's metres, 0.001 for millimetres).
@@ -50,7 +32,7 @@ pub fn read_mesh(path: &Path, scale: f32) -> Result<Mesh, MeshFileError> {
         .unwrap_or_default();
     let mut mesh = match ext.as_str() {
         "vtp" => {
-            let m = crate::model::vtp::read_vtp(path).map_err(|e| fmt(e.to_string()))?;
+            let m = crate::model::vtp::read_vtp(path)?;
             Mesh {
                 positions: m
                     .vertices

@@ -5,6 +5,7 @@
 use shoulderlab::model::subject::Subject;
 use shoulderlab::motion::reach::Target;
 use shoulderlab::pipeline::{Evaluation, Load, Pipeline, Trial};
+use shoulderlab::scene::{BoneMeshes, SceneSource};
 
 /// A solved reach: (pipeline, evaluation).
 pub fn reach(
@@ -32,3 +33,13 @@ pub fn reach(
 /// The middle of the hold (the reach synthesizer's default timing: rest 0.5 s, reach 1.5 s,
 /// hold 3 s).
 pub const HOLD_MID_S: f64 = 3.5;
+
+/// The scene source of a solved trial (ϑ as the trial was solved with).
+pub fn source<'a>(p: &'a Pipeline, e: &'a Evaluation, bones: &'a BoneMeshes) -> SceneSource<'a> {
+    SceneSource {
+        model: p.model(),
+        evaluation: e,
+        bones,
+        stability_multiplier: p.trial().params.stability_multiplier,
+    }
+}
