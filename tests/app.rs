@@ -16,7 +16,12 @@ fn harness() -> Harness<'static, ShoulderApp> {
     let mut h = Harness::builder()
         .with_size([1400.0, 860.0])
         .wgpu()
-        .build_eframe(|cc| ShoulderApp::new(cc));
+        .build_eframe(|cc| {
+            let mut app = ShoulderApp::new(cc);
+            // Solve times vary from run to run; snapshots must not.
+            app.show_timings = false;
+            app
+        });
     assert!(
         h.state_mut().wait_for_solve(SOLVE),
         "the first solve finished"

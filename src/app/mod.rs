@@ -107,6 +107,8 @@ pub struct ShoulderApp {
     pub export_size: [u32; 2],
     /// Camera (orbit/zoom by the user); None: fitted to the trial.
     pub camera: Option<scene::OrbitCamera>,
+    /// Show solve times in the status line (off for reproducible snapshots).
+    pub show_timings: bool,
     gpu: Option<egui_wgpu::RenderState>,
     viewport: Option<viewport::Viewport>,
     last_scene: Option<Scene>,
@@ -146,6 +148,7 @@ impl ShoulderApp {
             file_dialog: None,
             export_size: [1920, 1080],
             camera: None,
+            show_timings: true,
             gpu,
             viewport,
             last_scene: None,
@@ -202,11 +205,15 @@ impl ShoulderApp {
                         e.frames.len()
                     )
                 });
-                self.status = format!(
-                    "solved {} frames in {:.0} ms",
-                    e.frames.len(),
-                    solved.elapsed.as_secs_f64() * 1e3
-                );
+                self.status = if self.show_timings {
+                    format!(
+                        "solved {} frames in {:.0} ms",
+                        e.frames.len(),
+                        solved.elapsed.as_secs_f64() * 1e3
+                    )
+                } else {
+                    format!("solved {} frames", e.frames.len())
+                };
                 let (t0, t1) = (
                     e.times_s.first().copied().unwrap_or(0.0),
                     e.times_s.last().copied().unwrap_or(0.0),
