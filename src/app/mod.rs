@@ -914,7 +914,22 @@ impl ShoulderApp {
                 ));
             }
         }
-        let scene = self.scene(size.x / size.y).unwrap_or(scene);
+        // Rebuild only when the hover changed what is highlighted.
+        let before = scene
+            .items
+            .iter()
+            .find(|i| i.flags.highlighted)
+            .map(|i| i.kind.clone());
+        let now = self
+            .hovered
+            .or(self.hovered_in_list)
+            .or(self.selected)
+            .map(ItemKind::Muscle);
+        let scene = if before == now {
+            scene
+        } else {
+            self.scene(size.x / size.y).unwrap_or(scene)
+        };
         let texture = match (&self.gpu, &mut self.viewport) {
             (Some(rs), Some(vp)) => vp.draw(rs, &scene, px),
             _ => None,
