@@ -89,10 +89,37 @@ impl SolveStatus {
     }
 }
 
+/// Which solver runs a [`ForceProblem`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SolverKind {
+    /// The Clarabel interior-point adapter (this module): the reference.
+    #[default]
+    Clarabel,
+    /// The specialised, warm-starting interior-point method of `fast.rs`
+    /// ([`crate::solve::FastSolver`]), about 30× faster on the shoulder system, with the
+    /// phase-1 diagnosis and Clarabel as its fallback.
+    Fast,
+}
+
+impl SolverKind {
+    /// A short name for messages and reports (`clarabel`, `fast`).
+    pub fn name(self) -> &'static str {
+        match self {
+            SolverKind::Clarabel => "clarabel",
+            SolverKind::Fast => "fast",
+        }
+    }
+}
+
 /// Solver settings. The defaults suit the 22 × 60 shoulder system.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SolveOptions {
-    /// Clarabel's iteration limit.
+    /// Which solver [`solve_with`] runs (default: Clarabel, the reference; the pipeline uses
+    /// [`SolverKind::Fast`]).
+    pub solver: SolverKind,
+    /// Iteration limit (Clarabel's; the fast solver also stops at
+    /// [`crate::solve::FAST_MAX_ITER`]).
     pub max_iter: u32,
     /// Gap (absolute and relative) and feasibility tolerance of the scaled problem.
     pub tol: f64,
@@ -106,9 +133,20 @@ pub struct SolveOptions {
     pub infeasibility_tol: f64,
 }
 
+impl SolveOptions {
+    /// The defaults with [`SolverKind::Fast`].
+    pub fn fast() -> Self {
+        Self {
+            solver: SolverKind::Fast,
+            ..Self::default()
+        }
+    }
+}
+
 impl Default for SolveOptions {
     fn default() -> Self {
         Self {
+            solver: SolverKind::Clarabel,
             max_iter: 200,
             tol: 1e-9,
             polish: true,
@@ -129,9 +167,10 @@ pub struct Solution {
     pub objective: f64,
     /// What happened.
     pub status: SolveStatus,
-    /// Whether `x` is the polished point (else Clarabel's, clamped).
+    /// Whether `x` is the polished point (else Clarabel's, clamped; always false for the fast
+    /// solver, which converges to the optimum without polishing).
     pub polished: bool,
-    /// Clarabel iterations of the main solve.
+    /// Interior-point iterations of the main solve (Clarabel's or the fast solver's).
     pub iterations: u32,
     /// `‖a x − b‖∞` [units of b].
     pub residual_inf_norm: f64,
@@ -139,6 +178,9 @@ pub struct Solution {
     pub relative_residual: f64,
     /// The equality rows that cannot be met, when the diagnosis found any.
     pub infeasibility: Option<Infeasibility>,
+    /// The solver whose answer this is ([`SolverKind::Clarabel`] also when the fast solver fell
+    /// back to it).
+    pub solver: SolverKind,
 }
 
 /// [`solve_with`] with [`SolveOptions::default`].
@@ -146,9 +188,22 @@ pub fn solve(problem: &ForceProblem) -> Result<Solution, SolveError> {
     solve_with(problem, &SolveOptions::default())
 }
 
-/// Validates and solves one problem. `Err` only for refused input; an infeasible or
-/// unconverged frame is an `Ok` with its [`SolveStatus`], so that a trial can record it and go on.
+/// Validates and solves one problem with `options.solver` (the fast solver starts cold here;
+/// keep a [`crate::solve::FastSolver`] to warm-start a sequence). `Err` only for refused input;
+/// an infeasible or unconverged frame is an `Ok` with its [`SolveStatus`], so that a trial can
+/// record it and go on.
 pub fn solve_with(problem: &ForceProblem, options: &SolveOptions) -> Result<Solution, SolveError> {
+    match options.solver {
+        SolverKind::Clarabel => solve_clarabel(problem, options),
+        SolverKind::Fast => super::fast::FastSolver::new().solve(problem, options),
+    }
+}
+
+/// The Clarabel path of [`solve_with`] (whatever `options.solver` says).
+pub(crate) fn solve_clarabel(
+    problem: &ForceProblem,
+    options: &SolveOptions,
+) -> Result<Solution, SolveError> {
     problem.validate()?;
     let scaling = Scaling::of(problem);
     let raw = solve_scaled(problem, &scaling, options)?;
@@ -186,6 +241,7 @@ pub fn solve_with(problem: &ForceProblem, options: &SolveOptions) -> Result<Solu
         residual_inf_norm,
         relative_residual,
         infeasibility,
+        solver: SolverKind::Clarabel,
     })
 }
 

@@ -36,12 +36,14 @@
 mod conic;
 mod diagnose;
 pub mod equilibrium;
+mod fast;
 mod kkt;
 mod polish;
 mod problem;
 mod reference;
 
-pub use conic::{solve, solve_with, Solution, SolveOptions, SolveStatus};
+pub use conic::{solve, solve_with, Solution, SolveOptions, SolveStatus, SolverKind};
+pub use fast::{FastSolver, FAST_DUAL_TOL, FAST_MAX_ITER, FAST_MU_TOL, WARM_MU, WARM_SLACK};
 pub use diagnose::Infeasibility;
 pub use kkt::{check_kkt, check_kkt_at, KktReport, ACTIVE_REL, BOUND_TOL};
 pub use problem::{ForceProblem, Objective, SolveError};

@@ -1,0 +1,1201 @@
+//! A primal–dual interior-point solver specialised to the force problem (MODEL.md §5.5),
+//! warm-started from the previous frame.
+//!
+//! In: a [`ForceProblem`] (for the shoulder the 22 × 60 system of MODEL.md §5.2 with the bounds of
+//! §5.3 and a separable objective of §5.5). Out: the same [`Solution`] as the Clarabel adapter
+//! ([`crate::solve::solve_with`]), with [`Solution::solver`] = [`SolverKind::Fast`].
+//!
+//! # Structure exploited
+//! The unknowns fall into three groups:
+//! - **fixed** (`lower == upper`: ligaments, disabled muscles): moved to the right-hand side;
+//! - **free** (no finite bound and no objective term: the 9 joint contact components of §5.1):
+//!   they enter only linearly, so they are eliminated by a null-space step. With the
+//!   column-pivoted Householder QR `Ã_F = Q [R; 0]` of their columns, the rows `Qᵀ (Ã x − b̃)`
+//!   split into `R x_F + T x_B = c` (which gives `x_F` once `x_B` is known) and the reduced
+//!   system `Ā x_B = b̄` with `m − rank(Ã_F)` rows (13 for the shoulder);
+//! - **bounded** (the rest: 38 muscles, 2 scapulothoracic contacts, 8 stability coefficients).
+//!
+//! On the bounded unknowns the objective is separable with a diagonal Hessian `H`, so the Newton
+//! system of the interior-point method reduces to the small Schur complement
+//! `Ā D⁻¹ Āᵀ` (13 × 13 here), `D = H + Z_l S_l⁻¹ + Z_u S_u⁻¹`, factorised by Cholesky.
+//!
+//! # Method (Nocedal & Wright, *Numerical Optimization*, 2nd ed., 2006, §14.2 and §19.3;
+//! Mehrotra 1992)
+//! The KKT conditions of `min f(x)` s.t. `Ā x = b̄`, `l ≤ x ≤ u` with multipliers `y`
+//! (equalities), `z_l, z_u ≥ 0` (bounds) and slacks `s_l = x − l`, `s_u = u − x` are
+//! `∇f − Āᵀy − z_l + z_u = 0`, `Ā x = b̄`, `S_l z_l = μ e`, `S_u z_u = μ e` with `μ → 0`.
+//! Each iteration takes Mehrotra's predictor–corrector step on their linearisation, with the
+//! centring parameter `σ = (μ_aff / μ)³` and a common primal–dual step `α` of 99.5 % of the
+//! step to the boundary. The objective's Hessian is re-evaluated at every iterate (a convex
+//! separable objective, so each step is a Newton step on the perturbed KKT system).
+//! The iteration stops when the scaled primal and dual residuals are below `tol` and the mean
+//! complementarity below [`FAST_MU_TOL`].
+//!
+//! # Warm start
+//! A [`FastSolver`] keeps the last solution (`x`, `y`, `z_l`, `z_u`, in the problem's units). The
+//! next solve of a problem with the same structure (same unknowns fixed, free and bounded)
+//! starts from it, moved into the interior: each slack at least [`WARM_SLACK`] (scaled units) and
+//! each complementarity product at least [`WARM_MU`]. Consecutive frames of a trial are nearly
+//! identical, which cuts the iterations roughly in half. The solution does not depend on the
+//! starting point beyond the stopping tolerances.
+//!
+//! # Failure and infeasibility
+//! When the iteration does not converge (iteration limit, stalled steps, or a diverging dual
+//! that satisfies the Farkas conditions of an infeasible system), the phase-1 diagnosis of the
+//! Clarabel path runs (`diagnose.rs`; the same call, so the same [`crate::solve::Infeasibility`]
+//! rows): rows that cannot be met make the frame [`SolveStatus::Infeasible`]; otherwise the
+//! frame falls back to the Clarabel adapter, whose answer is returned (with
+//! [`Solution::solver`] = [`SolverKind::Clarabel`]). So every frame the Clarabel path finds
+//! infeasible is found infeasible here too.
+//!
+//! # Memory
+//! All buffers live in the [`FastSolver`] and are sized on the first solve of a given shape;
+//! iterations allocate nothing. (The returned [`Solution`] owns its `x`.)
+
+use nalgebra::DVector;
+
+use super::conic::{solve_clarabel, Solution, SolveOptions, SolveStatus, SolverKind};
+use super::diagnose::diagnose;
+use super::problem::{ForceProblem, Objective, Scaling, SolveError};
+
+/// Iteration limit of the interior-point method (the shoulder needs 8–25).
+pub const FAST_MAX_ITER: u32 = 80;
+
+/// Stop when the mean complementarity `μ` (scaled units) falls below this.
+pub const FAST_MU_TOL: f64 = 1e-13;
+
+/// Stop when the scaled dual residual `‖∇f − Āᵀy − z_l + z_u‖∞` falls below this times
+/// `1 + ‖∇f‖∞`. Tighter than the primal tolerance: small muscles have little curvature
+/// (`6 c³ x`), so a dual residual δ moves them by δ / (6 c³ x).
+pub const FAST_DUAL_TOL: f64 = 1e-12;
+
+/// Warm start: smallest slack to a bound, in scaled units (the force scale).
+pub const WARM_SLACK: f64 = 1e-4;
+
+/// Warm start: smallest complementarity product `s · z`, in scaled units.
+pub const WARM_MU: f64 = 1e-5;
+
+/// Primal regularisation ρ added to `D` (scaled units): it bounds `D⁻¹` for unknowns without
+/// curvature (the stability coefficients inside the optimal face), which keeps the Schur
+/// complement well conditioned as μ → 0; iterative refinement removes its effect on the step.
+const REGULARISATION: f64 = 1e-8;
+
+/// Below this step the Mehrotra corrector is replaced by the plain Newton direction.
+const MIN_CORRECTOR_STEP: f64 = 1e-3;
+
+/// Iterative refinement steps per Newton direction.
+const REFINE_STEPS: usize = 2;
+
+/// Fraction of the step to the boundary taken.
+const STEP_FRACTION: f64 = 0.995;
+
+/// Cold start: distance of the first iterate from a lower bound (scaled units), or half the box
+/// when that is narrower.
+const COLD_OFFSET: f64 = 0.5;
+
+/// What an unknown is to the solver (module docs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Role {
+    Fixed,
+    Free,
+    Bounded,
+}
+
+/// Norms at the current iterate (scaled units).
+struct Residuals {
+    rp_norm: f64,
+    rd_norm: f64,
+    g_norm: f64,
+    mu: f64,
+}
+
+/// How one run of the interior-point iteration ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Outcome {
+    Converged,
+    /// Diverging duals that satisfy the Farkas conditions.
+    Infeasible,
+    /// Iteration limit, stalled steps or a singular system.
+    Failed,
+}
+
+/// A reusable, warm-starting interior-point solver (module docs). One per sequence of frames;
+/// `Send`, so each worker thread can own one.
+#[derive(Clone, Debug, Default)]
+pub struct FastSolver {
+    // Structure (the warm-start key).
+    n: usize,
+    m: usize,
+    role: Vec<Role>,
+    b_idx: Vec<usize>,
+    f_idx: Vec<usize>,
+    // Scaling: x = fs · x̃, rows × row_scale, objective / obj_scale.
+    row_scale: Vec<f64>,
+    fs: f64,
+    obj_scale: f64,
+    power: i32,
+    // Bounded unknowns, scaled: objective coefficient c (0 = no term), bounds.
+    coef: Vec<f64>,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    // Row-scaled columns: ab (m × nb) and af (m × nf), column-major; after the QR, rows
+    // 0..rank of ab hold T and rows rank..m the reduced Ā; bt = Qᵀ b̃.
+    ab: Vec<f64>,
+    af: Vec<f64>,
+    hv: Vec<f64>,
+    hbeta: Vec<f64>,
+    perm: Vec<usize>,
+    rank: usize,
+    bt: Vec<f64>,
+    // Iterate on the bounded unknowns and the reduced rows.
+    x: Vec<f64>,
+    zl: Vec<f64>,
+    zu: Vec<f64>,
+    y: Vec<f64>,
+    // Work (bounded unknowns).
+    grad: Vec<f64>,
+    hess: Vec<f64>,
+    d: Vec<f64>,
+    rd: Vec<f64>,
+    rx: Vec<f64>,
+    rcl: Vec<f64>,
+    rcu: Vec<f64>,
+    dx: Vec<f64>,
+    dzl: Vec<f64>,
+    dzu: Vec<f64>,
+    dx_aff: Vec<f64>,
+    dzl_aff: Vec<f64>,
+    dzu_aff: Vec<f64>,
+    dreg: Vec<f64>,
+    e1: Vec<f64>,
+    ddx: Vec<f64>,
+    aty: Vec<f64>,
+    atdy: Vec<f64>,
+    // Work (rows).
+    rp: Vec<f64>,
+    rhs: Vec<f64>,
+    dy: Vec<f64>,
+    e2: Vec<f64>,
+    ddy: Vec<f64>,
+    adx: Vec<f64>,
+    schur: Vec<f64>,
+    tmp_m: Vec<f64>,
+    // Warm start, in the problem's units (length n, n, n, m).
+    warm: bool,
+    warm_x: Vec<f64>,
+    warm_zl: Vec<f64>,
+    warm_zu: Vec<f64>,
+    warm_y: Vec<f64>,
+    /// Iterations of the last solve.
+    last_iterations: u32,
+    /// Whether the last solve started warm.
+    last_warm: bool,
+}
+
+/// Objective term `|c x|^p`: (value, first, second derivative) in x.
+#[inline]
+fn term(c: f64, x: f64, p: i32) -> (f64, f64, f64) {
+    if c == 0.0 {
+        return (0.0, 0.0, 0.0);
+    }
+    let s = c * x;
+    if p == 3 {
+        let a = s.abs();
+        (a * a * a, 3.0 * c * s * a, 6.0 * c * c * a)
+    } else {
+        (s * s, 2.0 * c * s, 2.0 * c * c)
+    }
+}
+
+/// Resize without keeping contents when the length changes (no allocation when it does not grow).
+fn fit<T: Clone + Default>(v: &mut Vec<T>, len: usize) {
+    v.clear();
+    v.resize(len, T::default());
+}
+
+/// In-place Cholesky `S = L Lᵀ` of a column-major `k × k` matrix (lower triangle used).
+/// False when a pivot is not positive.
+fn cholesky(s: &mut [f64], k: usize) -> bool {
+    for j in 0..k {
+        let mut djj = s[j * k + j];
+        for p in 0..j {
+            djj -= s[p * k + j] * s[p * k + j];
+        }
+        if !(djj > 0.0 && djj.is_finite()) {
+            return false;
+        }
+        let ljj = djj.sqrt();
+        s[j * k + j] = ljj;
+        for i in j + 1..k {
+            let mut v = s[j * k + i];
+            for p in 0..j {
+                v -= s[p * k + i] * s[p * k + j];
+            }
+            s[j * k + i] = v / ljj;
+        }
+    }
+    true
+}
+
+/// Solves `L Lᵀ v = rhs` in place with the factor from [`cholesky`].
+fn cholesky_solve(l: &[f64], k: usize, v: &mut [f64]) {
+    for i in 0..k {
+        let mut t = v[i];
+        for p in 0..i {
+            t -= l[p * k + i] * v[p];
+        }
+        v[i] = t / l[i * k + i];
+    }
+    for i in (0..k).rev() {
+        let mut t = v[i];
+        for p in i + 1..k {
+            t -= l[i * k + p] * v[p];
+        }
+        v[i] = t / l[i * k + i];
+    }
+}
+
+/// The regularised reduced Newton system `(D + ρ) Δx − Āᵀ Δy = r₁`, `Ā Δx = r₂`, solved through
+/// the factorised Schur complement `Ā (D + ρ)⁻¹ Āᵀ`.
+struct Kkt<'a> {
+    ab: &'a [f64],
+    m: usize,
+    r0: usize,
+    mr: usize,
+    dreg: &'a [f64],
+    schur: &'a [f64],
+}
+
+impl Kkt<'_> {
+    /// `Δy = S⁻¹ (r₂ − Ā (D + ρ)⁻¹ r₁)`, `Δx = (D + ρ)⁻¹ (r₁ + Āᵀ Δy)`.
+    fn solve(&self, r1: &[f64], r2: &[f64], dx: &mut [f64], dy: &mut [f64]) {
+        let (m, r0, mr) = (self.m, self.r0, self.mr);
+        dy.copy_from_slice(r2);
+        for (c, &d) in self.dreg.iter().enumerate() {
+            let w = r1[c] / d;
+            let col = &self.ab[c * m + r0..c * m + m];
+            for (h, a) in dy.iter_mut().zip(col) {
+                *h -= a * w;
+            }
+        }
+        if mr > 0 {
+            cholesky_solve(self.schur, mr, dy);
+        }
+        for (c, &d) in self.dreg.iter().enumerate() {
+            let col = &self.ab[c * m + r0..c * m + m];
+            let aty: f64 = col.iter().zip(dy.iter()).map(|(a, y)| a * y).sum();
+            dx[c] = (r1[c] + aty) / d;
+        }
+    }
+}
+
+impl FastSolver {
+    /// An empty solver; buffers are sized on the first solve.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Forget the warm start: the next solve starts cold.
+    pub fn reset(&mut self) {
+        self.warm = false;
+    }
+
+    /// Whether the next solve of a problem with the same structure would start warm.
+    pub fn has_warm_start(&self) -> bool {
+        self.warm
+    }
+
+    /// Interior-point iterations of the last solve (0 when it went straight to the fallback).
+    pub fn last_iterations(&self) -> u32 {
+        self.last_iterations
+    }
+
+    /// Whether the last solve started from the previous solution.
+    pub fn last_started_warm(&self) -> bool {
+        self.last_warm
+    }
+
+    /// Validates and solves one problem, warm-started from the previous solve when the structure
+    /// matches (module docs). `Err` only for refused input, as for
+    /// [`crate::solve::solve_with`]; `options.max_iter` caps the iterations together with
+    /// [`FAST_MAX_ITER`], `options.tol` is the feasibility tolerance of the scaled problem.
+    pub fn solve(
+        &mut self,
+        problem: &ForceProblem,
+        options: &SolveOptions,
+    ) -> Result<Solution, SolveError> {
+        problem.validate()?;
+        let same_structure = self.setup(problem);
+        self.last_warm = self.warm && same_structure;
+        if self.last_warm {
+            self.warm_point();
+        } else {
+            self.cold_point();
+        }
+        let mut outcome = self.iterate(options);
+        if outcome == Outcome::Failed && self.last_warm {
+            // A warm start that went wrong must not decide the frame: retry cold.
+            let warm_iterations = self.last_iterations;
+            self.cold_point();
+            outcome = self.iterate(options);
+            self.last_iterations += warm_iterations;
+        }
+        if outcome == Outcome::Converged {
+            let solution = self.finish(problem);
+            self.save_warm(problem);
+            return Ok(solution);
+        }
+        self.warm = false;
+        self.fallback(problem, options)
+    }
+
+    /// Phase-1 diagnosis, then Clarabel when the rows can all be met (module docs).
+    fn fallback(
+        &mut self,
+        problem: &ForceProblem,
+        options: &SolveOptions,
+    ) -> Result<Solution, SolveError> {
+        let scaling = Scaling::of(problem);
+        if options.diagnose_infeasibility {
+            if let Some((infeasibility, x)) = diagnose(problem, &scaling, options)? {
+                if !infeasibility.rows.is_empty() {
+                    let (residual_inf_norm, relative_residual) = problem.residual(&x);
+                    return Ok(Solution {
+                        objective: problem.objective_value(&x),
+                        x,
+                        status: SolveStatus::Infeasible,
+                        polished: false,
+                        iterations: self.last_iterations,
+                        residual_inf_norm,
+                        relative_residual,
+                        infeasibility: Some(infeasibility),
+                        solver: SolverKind::Fast,
+                    });
+                }
+            }
+        }
+        solve_clarabel(problem, options)
+    }
+
+    /// Classifies the unknowns, scales the problem and eliminates the free unknowns. Returns
+    /// whether the structure equals that of the previous solve.
+    fn setup(&mut self, problem: &ForceProblem) -> bool {
+        let (m, n) = problem.a.shape();
+        let (weights, indices, power): (&[(usize, f64)], &[usize], i32) = match &problem.objective
+        {
+            Objective::CubicStress { weights } => (weights, &[], 3),
+            Objective::SquaredStress { weights } => (weights, &[], 2),
+            Objective::SquaredForce { indices } => (&[], indices, 2),
+        };
+        // Objective weight per unknown (0 = none), kept in `tmp` (length n) for the moment.
+        let mut same = n == self.n && m == self.m && power == self.power;
+        self.power = power;
+        fit(&mut self.coef, n);
+        for &(i, w) in weights {
+            self.coef[i] = w;
+        }
+        for &i in indices {
+            self.coef[i] = 1.0;
+        }
+        if self.role.len() != n {
+            same = false;
+            self.role.clear();
+            self.role.resize(n, Role::Fixed);
+        }
+        self.b_idx.clear();
+        self.f_idx.clear();
+        for j in 0..n {
+            let (l, u) = (problem.lower[j], problem.upper[j]);
+            let role = if l == u {
+                Role::Fixed
+            } else if !l.is_finite() && !u.is_finite() && self.coef[j] == 0.0 {
+                Role::Free
+            } else {
+                Role::Bounded
+            };
+            if role != self.role[j] {
+                same = false;
+                self.role[j] = role;
+            }
+            match role {
+                Role::Bounded => self.b_idx.push(j),
+                Role::Free => self.f_idx.push(j),
+                Role::Fixed => {}
+            }
+        }
+        self.n = n;
+        self.m = m;
+        let (nb, nf) = (self.b_idx.len(), self.f_idx.len());
+
+        // Row scales (1 / largest coefficient) and the force scale from the minimum-norm
+        // solution of the row-scaled system, as `Scaling::of` (there by SVD, here by the
+        // normal equations, which is enough for a scale).
+        fit(&mut self.row_scale, m);
+        for k in 0..m {
+            let big = (0..n).fold(0.0f64, |acc, j| acc.max(problem.a[(k, j)].abs()));
+            self.row_scale[k] = if big > 0.0 { 1.0 / big } else { 1.0 };
+        }
+        fit(&mut self.schur, m * m);
+        fit(&mut self.tmp_m, m);
+        for r in 0..m {
+            for c in 0..=r {
+                let mut v = 0.0;
+                for j in 0..n {
+                    v += problem.a[(r, j)] * problem.a[(c, j)];
+                }
+                v *= self.row_scale[r] * self.row_scale[c];
+                self.schur[c * m + r] = v;
+                self.schur[r * m + c] = v;
+            }
+            self.tmp_m[r] = problem.b[r] * self.row_scale[r];
+        }
+        let trace: f64 = (0..m).map(|k| self.schur[k * m + k]).sum();
+        for k in 0..m {
+            self.schur[k * m + k] += 1e-12 * trace.max(f64::MIN_POSITIVE);
+        }
+        let sane = |v: f64| v.is_finite() && v > 1e-12 && v < 1e12;
+        let mut force_scale = 0.0f64;
+        let mut stress_scale = 0.0f64;
+        if m > 0 && cholesky(&mut self.schur, m) {
+            cholesky_solve(&self.schur, m, &mut self.tmp_m);
+            for j in 0..n {
+                let mut xj = 0.0;
+                for k in 0..m {
+                    xj += problem.a[(k, j)] * self.row_scale[k] * self.tmp_m[k];
+                }
+                force_scale = force_scale.max(xj.abs());
+                stress_scale = stress_scale.max((self.coef[j] * xj).abs());
+            }
+        }
+        if !sane(force_scale) {
+            force_scale = problem
+                .lower
+                .iter()
+                .chain(problem.upper.iter())
+                .filter(|v| v.is_finite())
+                .fold(0.0f64, |acc, v| acc.max(v.abs()));
+            if !sane(force_scale) {
+                force_scale = 1.0;
+            }
+        }
+        if !sane(stress_scale) {
+            stress_scale = force_scale * self.coef.iter().fold(0.0f64, |acc, &w| acc.max(w));
+            if !sane(stress_scale) {
+                stress_scale = 1.0;
+            }
+        }
+        self.fs = force_scale;
+        let fs = force_scale;
+        self.obj_scale = stress_scale.powi(power);
+
+        // Columns, scaled: ãb, ãf; b̃ with the fixed unknowns moved over.
+        fit(&mut self.ab, m * nb);
+        fit(&mut self.af, m * nf);
+        fit(&mut self.bt, m);
+        for k in 0..m {
+            let rs = self.row_scale[k];
+            let mut bk = problem.b[k];
+            for j in 0..n {
+                if self.role[j] == Role::Fixed {
+                    bk -= problem.a[(k, j)] * problem.lower[j];
+                }
+            }
+            self.bt[k] = bk * rs / fs;
+            for (c, &j) in self.b_idx.iter().enumerate() {
+                self.ab[c * m + k] = problem.a[(k, j)] * rs;
+            }
+            for (c, &j) in self.f_idx.iter().enumerate() {
+                self.af[c * m + k] = problem.a[(k, j)] * rs;
+            }
+        }
+        // Scaled objective coefficients and bounds of the bounded unknowns (the coefficients
+        // are gathered in place: b_idx is increasing, so c ≤ j never overwrites unread ones).
+        let stress = stress_scale;
+        fit(&mut self.lo, nb);
+        fit(&mut self.hi, nb);
+        for (c, &j) in self.b_idx.iter().enumerate() {
+            self.lo[c] = problem.lower[j] / fs;
+            self.hi[c] = problem.upper[j] / fs;
+            self.coef[c] = self.coef[j] * fs / stress;
+        }
+        self.coef.truncate(nb);
+
+        self.householder_qr(m, nf, nb);
+        let mr = m - self.rank;
+        for v in [
+            &mut self.x,
+            &mut self.zl,
+            &mut self.zu,
+            &mut self.grad,
+            &mut self.hess,
+            &mut self.d,
+            &mut self.rd,
+            &mut self.rx,
+            &mut self.rcl,
+            &mut self.rcu,
+            &mut self.dx,
+            &mut self.dzl,
+            &mut self.dzu,
+            &mut self.dx_aff,
+            &mut self.dzl_aff,
+            &mut self.dzu_aff,
+            &mut self.dreg,
+            &mut self.e1,
+            &mut self.ddx,
+            &mut self.aty,
+            &mut self.atdy,
+        ] {
+            fit(v, nb);
+        }
+        for v in [
+            &mut self.y,
+            &mut self.rp,
+            &mut self.rhs,
+            &mut self.dy,
+            &mut self.e2,
+            &mut self.ddy,
+            &mut self.adx,
+        ] {
+            fit(v, mr);
+        }
+        fit(&mut self.schur, mr * mr);
+        same
+    }
+
+    /// Column-pivoted Householder QR of `af` (m × nf); applies `Qᵀ` to `ab` and `bt`.
+    fn householder_qr(&mut self, m: usize, nf: usize, nb: usize) {
+        fit(&mut self.hv, m * nf);
+        fit(&mut self.hbeta, nf);
+        self.perm.clear();
+        self.perm.extend(0..nf);
+        let col_norm = |af: &[f64], c: usize, from: usize| -> f64 {
+            af[c * m + from..c * m + m]
+                .iter()
+                .map(|v| v * v)
+                .sum::<f64>()
+                .sqrt()
+        };
+        let first_max = (0..nf).fold(0.0f64, |acc, c| acc.max(col_norm(&self.af, c, 0)));
+        let mut rank = 0;
+        for k in 0..nf.min(m) {
+            // Pivot: the remaining column of largest norm below row k.
+            let (mut p, mut best) = (k, -1.0);
+            for c in k..nf {
+                let v = col_norm(&self.af, c, k);
+                if v > best {
+                    best = v;
+                    p = c;
+                }
+            }
+            if best <= 1e-12 * first_max.max(f64::MIN_POSITIVE) {
+                break;
+            }
+            if p != k {
+                for r in 0..m {
+                    self.af.swap(k * m + r, p * m + r);
+                }
+                self.perm.swap(k, p);
+            }
+            // v = x + sign(x_k) ‖x‖ e_k, H = I − β v vᵀ, β = 2 / vᵀv.
+            let alpha = if self.af[k * m + k] >= 0.0 {
+                -best
+            } else {
+                best
+            };
+            let base = k * m;
+            for r in 0..m {
+                self.hv[base + r] = if r < k { 0.0 } else { self.af[base + r] };
+            }
+            self.hv[base + k] -= alpha;
+            let vtv: f64 = self.hv[base + k..base + m].iter().map(|v| v * v).sum();
+            let beta = if vtv > 0.0 { 2.0 / vtv } else { 0.0 };
+            self.hbeta[k] = beta;
+            let reflect = |col: &mut [f64], hv: &[f64]| {
+                let dot: f64 = (k..m).map(|r| hv[base + r] * col[r]).sum();
+                let s = beta * dot;
+                for r in k..m {
+                    col[r] -= s * hv[base + r];
+                }
+            };
+            for c in k..nf {
+                let (col, hv) = (&mut self.af[c * m..c * m + m], &self.hv);
+                reflect(col, hv);
+            }
+            for c in 0..nb {
+                let (col, hv) = (&mut self.ab[c * m..c * m + m], &self.hv);
+                reflect(col, hv);
+            }
+            reflect(&mut self.bt, &self.hv);
+            rank = k + 1;
+        }
+        self.rank = rank;
+    }
+
+    /// Applies `Q` (`transpose` false) or `Qᵀ` to a vector of length m.
+    fn apply_q(&self, v: &mut [f64], transpose: bool) {
+        let m = self.m;
+        let mut one = |k: usize| {
+            let base = k * m;
+            let dot: f64 = (k..m).map(|r| self.hv[base + r] * v[r]).sum();
+            let s = self.hbeta[k] * dot;
+            for r in k..m {
+                v[r] -= s * self.hv[base + r];
+            }
+        };
+        if transpose {
+            (0..self.rank).for_each(&mut one);
+        } else {
+            (0..self.rank).rev().for_each(&mut one);
+        }
+    }
+
+    /// Cold start: each bounded unknown [`COLD_OFFSET`] inside its bound (half the box when
+    /// narrower), `z = 1 / s`, `y = 0`.
+    fn cold_point(&mut self) {
+        for c in 0..self.x.len() {
+            let (l, u) = (self.lo[c], self.hi[c]);
+            let x = match (l.is_finite(), u.is_finite()) {
+                (true, true) => l + COLD_OFFSET.min(0.5 * (u - l)),
+                (true, false) => l + COLD_OFFSET,
+                (false, true) => u - COLD_OFFSET,
+                (false, false) => 0.0,
+            };
+            self.x[c] = x;
+            self.zl[c] = if l.is_finite() { 1.0 / (x - l) } else { 0.0 };
+            self.zu[c] = if u.is_finite() { 1.0 / (u - x) } else { 0.0 };
+        }
+        self.y.iter_mut().for_each(|v| *v = 0.0);
+    }
+
+    /// Warm start from the saved solution (module docs).
+    fn warm_point(&mut self) {
+        let fs = self.fs;
+        // z̃ = z · fs / obj_scale (the scaled objective's gradient is fs / obj_scale · ∇f).
+        let zscale = fs / self.obj_scale;
+        for (c, &j) in self.b_idx.iter().enumerate() {
+            let (l, u) = (self.lo[c], self.hi[c]);
+            let mut x = self.warm_x[j] / fs;
+            let gap = WARM_SLACK.min(0.25 * (u - l));
+            if l.is_finite() {
+                x = x.max(l + gap);
+            }
+            if u.is_finite() {
+                x = x.min(u - gap);
+            }
+            self.x[c] = x;
+            self.zl[c] = if l.is_finite() {
+                (self.warm_zl[j] * zscale).max(WARM_MU / (x - l))
+            } else {
+                0.0
+            };
+            self.zu[c] = if u.is_finite() {
+                (self.warm_zu[j] * zscale).max(WARM_MU / (u - x))
+            } else {
+                0.0
+            };
+        }
+        // y: unscaled y_k = row_scale_k · y̆_k · obj_scale / fs, then ȳ = (Qᵀ y̆)[rank..].
+        let m = self.m;
+        let mut t = std::mem::take(&mut self.tmp_m);
+        fit(&mut t, m);
+        for k in 0..m {
+            t[k] = self.warm_y[k] * zscale / self.row_scale[k];
+        }
+        self.apply_q(&mut t, true);
+        let r = self.rank;
+        self.y.copy_from_slice(&t[r..m]);
+        self.tmp_m = t;
+    }
+
+    /// The Mehrotra predictor–corrector iteration (module docs) from the current point.
+    fn iterate(&mut self, options: &SolveOptions) -> Outcome {
+        let nb = self.x.len();
+        let tol = options.tol;
+        let max_iter = options.max_iter.min(FAST_MAX_ITER);
+        let nc = (0..nb)
+            .map(|c| usize::from(self.lo[c].is_finite()) + usize::from(self.hi[c].is_finite()))
+            .sum::<usize>()
+            .max(1) as f64;
+        let b_norm = self.bt[self.rank..]
+            .iter()
+            .fold(0.0f64, |a, v| a.max(v.abs()));
+        let mut stalled = 0;
+        self.last_iterations = 0;
+        for iter in 0..=max_iter {
+            let r = self.residuals(nc);
+            if r.rp_norm <= tol * (1.0 + b_norm)
+                && r.rd_norm <= FAST_DUAL_TOL * (1.0 + r.g_norm)
+                && r.mu <= FAST_MU_TOL
+            {
+                return Outcome::Converged;
+            }
+            if iter == max_iter {
+                break;
+            }
+            if self.farkas(r.g_norm) {
+                return Outcome::Infeasible;
+            }
+            self.last_iterations += 1;
+
+            // D = H + Z_l / S_l + Z_u / S_u and the Schur complement Ā (D + ρ)⁻¹ Āᵀ.
+            for c in 0..nb {
+                let mut d = self.hess[c];
+                if self.lo[c].is_finite() {
+                    d += self.zl[c] / (self.x[c] - self.lo[c]);
+                }
+                if self.hi[c].is_finite() {
+                    d += self.zu[c] / (self.hi[c] - self.x[c]);
+                }
+                self.d[c] = d;
+                self.dreg[c] = d + REGULARISATION;
+            }
+            if !self.factor_schur() {
+                return Outcome::Failed;
+            }
+
+            // Predictor (affine scaling): complementarity targets 0.
+            self.complementarity_targets(0.0, false);
+            self.direction();
+            let alpha_aff = self.step_to_boundary().min(1.0);
+            let mut comp_aff = 0.0;
+            for c in 0..nb {
+                if self.lo[c].is_finite() {
+                    comp_aff += (self.x[c] - self.lo[c] + alpha_aff * self.dx[c])
+                        * (self.zl[c] + alpha_aff * self.dzl[c]);
+                }
+                if self.hi[c].is_finite() {
+                    comp_aff += (self.hi[c] - self.x[c] - alpha_aff * self.dx[c])
+                        * (self.zu[c] + alpha_aff * self.dzu[c]);
+                }
+            }
+            let sigma = if r.mu > 0.0 {
+                (comp_aff / nc / r.mu).clamp(0.0, 1.0).powi(3)
+            } else {
+                0.0
+            };
+            let target = sigma * r.mu;
+            // Corrector: centring σμ and the second-order term of the predictor.
+            self.dx_aff.copy_from_slice(&self.dx);
+            self.dzl_aff.copy_from_slice(&self.dzl);
+            self.dzu_aff.copy_from_slice(&self.dzu);
+            self.complementarity_targets(target, true);
+            self.direction();
+            let mut alpha = self.line_search(target);
+            if alpha < MIN_CORRECTOR_STEP {
+                // The corrector does not reduce the residual: take the plain Newton step for
+                // the same target (a descent direction of the residual norm).
+                self.complementarity_targets(target, false);
+                self.direction();
+                alpha = self.line_search(target);
+            }
+            if !alpha.is_finite()
+                || self.dx.iter().any(|v| !v.is_finite())
+                || self.dy.iter().any(|v| !v.is_finite())
+            {
+                return Outcome::Failed;
+            }
+            for c in 0..nb {
+                self.x[c] += alpha * self.dx[c];
+                self.zl[c] += alpha * self.dzl[c];
+                self.zu[c] += alpha * self.dzu[c];
+            }
+            for (y, dy) in self.y.iter_mut().zip(&self.dy) {
+                *y += alpha * dy;
+            }
+            // Tiny steps many times over: the method has stalled.
+            if alpha < 1e-8 {
+                stalled += 1;
+                if stalled >= 5 {
+                    return Outcome::Failed;
+                }
+            } else {
+                stalled = 0;
+            }
+        }
+        Outcome::Failed
+    }
+
+    /// Objective derivatives, dual residual `r_d`, primal residual `r_p` and `Āᵀy` at the
+    /// current point.
+    fn residuals(&mut self, nc: f64) -> Residuals {
+        let nb = self.x.len();
+        let (m, r0) = (self.m, self.rank);
+        let p = self.power;
+        let mut out = Residuals {
+            rp_norm: 0.0,
+            rd_norm: 0.0,
+            g_norm: 0.0,
+            mu: 0.0,
+        };
+        for (r, b) in self.rp.iter_mut().zip(&self.bt[r0..]) {
+            *r = -b;
+        }
+        let mut comp = 0.0;
+        for c in 0..nb {
+            let (_, g, h) = term(self.coef[c], self.x[c], p);
+            self.grad[c] = g;
+            self.hess[c] = h;
+            out.g_norm = out.g_norm.max(g.abs());
+            let col = &self.ab[c * m + r0..c * m + m];
+            let aty: f64 = col.iter().zip(&self.y).map(|(a, y)| a * y).sum();
+            self.aty[c] = aty;
+            let rd = g - aty - self.zl[c] + self.zu[c];
+            self.rd[c] = rd;
+            out.rd_norm = out.rd_norm.max(rd.abs());
+            let xc = self.x[c];
+            for (r, a) in self.rp.iter_mut().zip(col) {
+                *r += a * xc;
+            }
+            if self.lo[c].is_finite() {
+                comp += (xc - self.lo[c]) * self.zl[c];
+            }
+            if self.hi[c].is_finite() {
+                comp += (self.hi[c] - xc) * self.zu[c];
+            }
+        }
+        out.rp_norm = self.rp.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        out.mu = comp / nc;
+        out
+    }
+
+    /// Farkas: a large dual ray with `Āᵀy + z_l − z_u ≈ 0` and `b̄ᵀy + lᵀz_l − uᵀz_u > 0`
+    /// proves that no x meets the rows within the bounds (needs [`FastSolver::residuals`]).
+    fn farkas(&self, g_norm: f64) -> bool {
+        let nb = self.x.len();
+        let mut big = self.y.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        let mut ray = 0.0f64;
+        for c in 0..nb {
+            big = big.max(self.zl[c]).max(self.zu[c]);
+            ray = ray.max((self.aty[c] + self.zl[c] - self.zu[c]).abs());
+        }
+        if !(big > 1e8 * (1.0 + g_norm) && ray <= 1e-6 * big) {
+            return false;
+        }
+        let mut value: f64 = self
+            .y
+            .iter()
+            .zip(&self.bt[self.rank..])
+            .map(|(y, b)| y * b)
+            .sum();
+        for c in 0..nb {
+            if self.lo[c].is_finite() {
+                value += self.lo[c] * self.zl[c];
+            }
+            if self.hi[c].is_finite() {
+                value -= self.hi[c] * self.zu[c];
+            }
+        }
+        value > 1e-6 * big
+    }
+
+    /// Complementarity right-hand sides `τ − s z` (minus the predictor's `Δs Δz` when
+    /// `second_order`) in `rcl`, `rcu`.
+    fn complementarity_targets(&mut self, target: f64, second_order: bool) {
+        for c in 0..self.x.len() {
+            self.rcl[c] = if self.lo[c].is_finite() {
+                let mut v = target - (self.x[c] - self.lo[c]) * self.zl[c];
+                if second_order {
+                    v -= self.dx_aff[c] * self.dzl_aff[c];
+                }
+                v
+            } else {
+                0.0
+            };
+            self.rcu[c] = if self.hi[c].is_finite() {
+                let mut v = target - (self.hi[c] - self.x[c]) * self.zu[c];
+                if second_order {
+                    // Δs_u = −Δx.
+                    v += self.dx_aff[c] * self.dzu_aff[c];
+                }
+                v
+            } else {
+                0.0
+            };
+        }
+    }
+
+    /// Backtracking on the residual norm of the perturbed KKT system (Boyd & Vandenberghe,
+    /// *Convex Optimization*, 2004, §11.7.3): from 99.5 % of the step to the boundary, halve α
+    /// until `‖F_τ(w + α Δw)‖ ≤ (1 − 0.01 α) ‖F_τ(w)‖` with the complementarity target τ.
+    /// Returns the accepted α, or the last one tried when none was accepted (then below
+    /// [`MIN_CORRECTOR_STEP`]).
+    fn line_search(&mut self, target: f64) -> f64 {
+        let nb = self.x.len();
+        let (m, r0) = (self.m, self.rank);
+        // Āᵀ Δy and Ā Δx, so that each trial α costs O(n).
+        for c in 0..nb {
+            let col = &self.ab[c * m + r0..c * m + m];
+            self.atdy[c] = col.iter().zip(&self.dy).map(|(a, y)| a * y).sum();
+        }
+        self.adx.iter_mut().for_each(|v| *v = 0.0);
+        for c in 0..nb {
+            let xc = self.dx[c];
+            let col = &self.ab[c * m + r0..c * m + m];
+            for (r, a) in self.adx.iter_mut().zip(col) {
+                *r += a * xc;
+            }
+        }
+        let phi0 = self.merit(0.0, target);
+        let mut alpha = (STEP_FRACTION * self.step_to_boundary()).min(1.0);
+        while alpha >= MIN_CORRECTOR_STEP * 0.5 {
+            let phi = self.merit(alpha, target);
+            let limit = 1.0 - 0.01 * alpha;
+            if phi <= limit * limit * phi0 {
+                return alpha;
+            }
+            alpha *= 0.5;
+        }
+        alpha
+    }
+
+    /// `‖F_τ‖²` at `w + α Δw`: dual residual, primal residual and complementarity `s z − τ`.
+    fn merit(&self, alpha: f64, target: f64) -> f64 {
+        let p = self.power;
+        let mut phi = 0.0;
+        for c in 0..self.x.len() {
+            let x = self.x[c] + alpha * self.dx[c];
+            let zl = self.zl[c] + alpha * self.dzl[c];
+            let zu = self.zu[c] + alpha * self.dzu[c];
+            let (_, g, _) = term(self.coef[c], x, p);
+            let rd = g - self.aty[c] - alpha * self.atdy[c] - zl + zu;
+            phi += rd * rd;
+            if self.lo[c].is_finite() {
+                let v = (x - self.lo[c]) * zl - target;
+                phi += v * v;
+            }
+            if self.hi[c].is_finite() {
+                let v = (self.hi[c] - x) * zu - target;
+                phi += v * v;
+            }
+        }
+        for (r, a) in self.rp.iter().zip(&self.adx) {
+            let v = r + alpha * a;
+            phi += v * v;
+        }
+        phi
+    }
+
+    /// Forms and factorises `Ā D⁻¹ Āᵀ` in `schur`, with a small diagonal regularisation when a
+    /// pivot fails (rows that are nearly dependent on the inactive unknowns).
+    fn factor_schur(&mut self) -> bool {
+        let mr = self.y.len();
+        let nb = self.x.len();
+        if mr == 0 {
+            return true;
+        }
+        let m = self.m;
+        let r0 = self.rank;
+        let mut reg = 0.0;
+        for _attempt in 0..6 {
+            self.schur.iter_mut().for_each(|v| *v = 0.0);
+            for c in 0..nb {
+                let w = 1.0 / self.dreg[c];
+                let col = &self.ab[c * m + r0..c * m + m];
+                for j in 0..mr {
+                    let aj = col[j] * w;
+                    if aj == 0.0 {
+                        continue;
+                    }
+                    let out = &mut self.schur[j * mr..j * mr + mr];
+                    for i in j..mr {
+                        out[i] += col[i] * aj;
+                    }
+                }
+            }
+            let big = (0..mr).fold(0.0f64, |a, k| a.max(self.schur[k * mr + k]));
+            for k in 0..mr {
+                self.schur[k * mr + k] += reg * big;
+            }
+            if cholesky(&mut self.schur, mr) {
+                return true;
+            }
+            reg = if reg == 0.0 { 1e-14 } else { reg * 100.0 };
+        }
+        false
+    }
+
+    /// The Newton direction for the complementarity targets in `rcl`, `rcu` (module docs):
+    /// `r_x = −r_d + r_cl / s_l − r_cu / s_u`, then `(Δx, Δy)` from
+    /// `D Δx − Āᵀ Δy = r_x`, `Ā Δx = −r_p` (regularised solve plus [`REFINE_STEPS`] steps of
+    /// iterative refinement against the unregularised system), then
+    /// `Δz_l = (r_cl − z_l Δx) / s_l`, `Δz_u = (r_cu + z_u Δx) / s_u`.
+    fn direction(&mut self) {
+        let nb = self.x.len();
+        let mr = self.y.len();
+        let m = self.m;
+        let r0 = self.rank;
+        for c in 0..nb {
+            let mut r = -self.rd[c];
+            if self.lo[c].is_finite() {
+                r += self.rcl[c] / (self.x[c] - self.lo[c]);
+            }
+            if self.hi[c].is_finite() {
+                r -= self.rcu[c] / (self.hi[c] - self.x[c]);
+            }
+            self.rx[c] = r;
+        }
+        for (h, r) in self.rhs.iter_mut().zip(&self.rp) {
+            *h = -r;
+        }
+        let kkt = Kkt {
+            ab: &self.ab,
+            m,
+            r0,
+            mr,
+            dreg: &self.dreg,
+            schur: &self.schur,
+        };
+        kkt.solve(&self.rx, &self.rhs, &mut self.dx, &mut self.dy);
+        for _ in 0..REFINE_STEPS {
+            // Residuals of the unregularised system at (Δx, Δy).
+            for c in 0..nb {
+                let col = &self.ab[c * m + r0..c * m + m];
+                let aty: f64 = col.iter().zip(&self.dy).map(|(a, y)| a * y).sum();
+                self.e1[c] = self.rx[c] - (self.d[c] * self.dx[c] - aty);
+            }
+            self.e2.copy_from_slice(&self.rhs);
+            for c in 0..nb {
+                let xc = self.dx[c];
+                let col = &self.ab[c * m + r0..c * m + m];
+                for (e, a) in self.e2.iter_mut().zip(col) {
+                    *e -= a * xc;
+                }
+            }
+            kkt.solve(&self.e1, &self.e2, &mut self.ddx, &mut self.ddy);
+            for c in 0..nb {
+                self.dx[c] += self.ddx[c];
+            }
+            for k in 0..mr {
+                self.dy[k] += self.ddy[k];
+            }
+        }
+        for c in 0..nb {
+            let dx = self.dx[c];
+            self.dzl[c] = if self.lo[c].is_finite() {
+                (self.rcl[c] - self.zl[c] * dx) / (self.x[c] - self.lo[c])
+            } else {
+                0.0
+            };
+            self.dzu[c] = if self.hi[c].is_finite() {
+                (self.rcu[c] + self.zu[c] * dx) / (self.hi[c] - self.x[c])
+            } else {
+                0.0
+            };
+        }
+    }
+
+    /// The largest α ≤ 1/STEP_FRACTION… the largest α with every slack and multiplier ≥ 0 along
+    /// the current direction (∞ when nothing blocks).
+    fn step_to_boundary(&self) -> f64 {
+        let mut alpha = f64::INFINITY;
+        for c in 0..self.x.len() {
+            let dx = self.dx[c];
+            if self.lo[c].is_finite() {
+                if dx < 0.0 {
+                    alpha = alpha.min(-(self.x[c] - self.lo[c]) / dx);
+                }
+                if self.dzl[c] < 0.0 {
+                    alpha = alpha.min(-self.zl[c] / self.dzl[c]);
+                }
+            }
+            if self.hi[c].is_finite() {
+                if dx > 0.0 {
+                    alpha = alpha.min((self.hi[c] - self.x[c]) / dx);
+                }
+                if self.dzu[c] < 0.0 {
+                    alpha = alpha.min(-self.zu[c] / self.dzu[c]);
+                }
+            }
+        }
+        alpha.min(1.0 / STEP_FRACTION)
+    }
+
+    /// The full `x` in the problem's units from the converged point: bounded unknowns unscaled
+    /// and clamped, fixed ones at their value, free ones from `R x_F = c − T x_B`.
+    fn finish(&mut self, problem: &ForceProblem) -> Solution {
+        let (m, n) = (self.m, self.n);
+        let fs = self.fs;
+        let mut x = DVector::zeros(n);
+        for j in 0..n {
+            if self.role[j] == Role::Fixed {
+                x[j] = problem.lower[j];
+            }
+        }
+        for (c, &j) in self.b_idx.iter().enumerate() {
+            x[j] = (self.x[c] * fs).clamp(problem.lower[j], problem.upper[j]);
+        }
+        // c − T x_B over the first `rank` rows (T from the clamped x_B, in scaled units).
+        let r = self.rank;
+        let mut t = std::mem::take(&mut self.tmp_m);
+        fit(&mut t, m);
+        t[..r].copy_from_slice(&self.bt[..r]);
+        for (c, &j) in self.b_idx.iter().enumerate() {
+            let xc = x[j] / fs;
+            for (k, tk) in t.iter_mut().enumerate().take(r) {
+                *tk -= self.ab[c * m + k] * xc;
+            }
+        }
+        // Back substitution with R (upper triangle of af, diagonal −alpha stored in af after
+        // the reflections); pivoted columns beyond the rank stay 0.
+        for k in (0..r).rev() {
+            let mut v = t[k];
+            for q in k + 1..r {
+                v -= self.af[q * m + k] * t[q];
+            }
+            t[k] = v / self.af[k * m + k];
+        }
+        for k in 0..r {
+            x[self.f_idx[self.perm[k]]] = t[k] * fs;
+        }
+        self.tmp_m = t;
+        let (residual_inf_norm, relative_residual) = problem.residual(&x);
+        let objective = match &problem.objective {
+            Objective::CubicStress { weights } => {
+                weights.iter().map(|&(i, w)| (w * x[i]).abs().powi(3)).sum()
+            }
+            Objective::SquaredStress { weights } => {
+                weights.iter().map(|&(i, w)| (w * x[i]).powi(2)).sum()
+            }
+            Objective::SquaredForce { indices } => indices.iter().map(|&i| x[i] * x[i]).sum(),
+        };
+        Solution {
+            x,
+            objective,
+            status: SolveStatus::Solved,
+            polished: false,
+            iterations: self.last_iterations,
+            residual_inf_norm,
+            relative_residual,
+            infeasibility: None,
+            solver: SolverKind::Fast,
+        }
+    }
+
+    /// Keeps the converged point, in the problem's units, for the next warm start.
+    fn save_warm(&mut self, problem: &ForceProblem) {
+        let (m, n) = (self.m, self.n);
+        let fs = self.fs;
+        let zscale = self.obj_scale / fs;
+        fit(&mut self.warm_x, n);
+        fit(&mut self.warm_zl, n);
+        fit(&mut self.warm_zu, n);
+        for (c, &j) in self.b_idx.iter().enumerate() {
+            self.warm_x[j] = self.x[c] * fs;
+            self.warm_zl[j] = self.zl[c] * zscale;
+            self.warm_zu[j] = self.zu[c] * zscale;
+        }
+        let _ = problem;
+        // y̆ = Q [0; ȳ], y_k = row_scale_k · y̆_k · obj_scale / fs.
+        let r = self.rank;
+        let mut t = std::mem::take(&mut self.tmp_m);
+        fit(&mut t, m);
+        t[r..m].copy_from_slice(&self.y);
+        self.apply_q(&mut t, false);
+        fit(&mut self.warm_y, m);
+        for k in 0..m {
+            self.warm_y[k] = t[k] * self.row_scale[k] * zscale;
+        }
+        self.tmp_m = t;
+        self.warm = true;
+    }
+}
