@@ -22,10 +22,12 @@ use crate::motion::joint_centres::{add_hhc, sternum_frame};
 use crate::motion::reach::{synthesize_reach, Phase, ReachError, ReachTiming, Target};
 use crate::motion::{load_motion_file, LandmarkMap, Motion, MotionError, DEFAULT_MAX_GAP_FRAMES};
 use crate::solve::equilibrium::{
-    assemble, glenoid_frame, ExternalLoads, ParameterError, SystemParameters, GH, N_UNKNOWNS,
-    ROW_NAMES,
+    assemble_from, empty_problem, geometry_system, ExternalLoads, GeometrySystem, ParameterError,
+    SystemParameters, GH, N_UNKNOWNS, ROW_NAMES,
 };
-use crate::solve::{solve_with, SolveError, SolveOptions, SolveStatus};
+use crate::solve::{
+    solve_with, FastSolver, ForceProblem, SolveError, SolveOptions, SolveStatus, SolverKind,
+};
 
 /// Where a trial's motion comes from.
 #[derive(Clone, Debug, PartialEq)]
@@ -258,6 +260,51 @@ pub fn postures_from_landmarks(motion: &Motion) -> Result<Vec<Posture>, MotionEr
     Ok(out)
 }
 
+/// The loads the muscles must balance in one frame (MODEL.md §5.2 right-hand side).
+fn external_loads(l: &crate::dynamics::FrameLoads) -> ExternalLoads {
+    ExternalLoads {
+        shoulder_force: l.shoulder.force_lab,
+        shoulder_moment: l.shoulder.moment_lab,
+        elbow_flexion_torque: l.elbow_flexion_torque_nm,
+    }
+}
+
+/// One frame's [`FrameResult`] from its solution (MODEL.md §5.6).
+fn frame_result(
+    problem: &ForceProblem,
+    system: &GeometrySystem,
+    params: &SystemParameters,
+    s: crate::solve::Solution,
+) -> FrameResult {
+    let nmfp = (0..N_ELEMENTS)
+        .map(|k| {
+            if problem.upper[k] > 0.0 {
+                s.x[k] / problem.upper[k]
+            } else {
+                0.0
+            }
+        })
+        .collect();
+    let gf = system.glenoid.with_multiplier(params.stability_multiplier);
+    // J_gh = −G: the head's force on the glenoid.
+    let j = -Vec3::new(s.x[GH], s.x[GH + 1], s.x[GH + 2]);
+    FrameResult {
+        nmfp,
+        gh_force_glenoid: [
+            j.dot(&gf.compression),
+            j.dot(&gf.superior),
+            j.dot(&gf.anterior),
+        ],
+        status: s.status,
+        relative_residual: s.relative_residual,
+        infeasible_rows: s
+            .infeasibility
+            .map(|inf| inf.rows.iter().map(|(r, v)| (ROW_NAMES[*r], *v)).collect())
+            .unwrap_or_default(),
+        x: s.x.data.into(),
+    }
+}
+
 /// Mean of `values` over the hold window: the middle second of the trial (midpoint ± 0.5 s,
 /// MODEL.md §7).
 pub fn hold_window_mean(times_s: &[f64], values: &[f64]) -> f64 {
@@ -274,14 +321,19 @@ pub fn hold_window_mean(times_s: &[f64], values: &[f64]) -> f64 {
     sel.iter().sum::<f64>() / sel.len() as f64
 }
 
-/// The motion stage's cache: landmarks, postures, phases (synthesized reaches) and geometry.
+/// The motion stage's cache: landmarks, postures, phases (synthesized reaches), geometry, the
+/// target point and each frame's geometric part of the equilibrium system.
 type MotionStage = (
     Motion,
     Vec<Posture>,
     Option<Vec<Phase>>,
     Vec<GeometryFrame>,
     Option<Vec3>,
+    Vec<GeometrySystem>,
 );
+
+/// Frames per warm-start chunk ([`Pipeline::warm_start_chunk`]).
+pub const DEFAULT_WARM_START_CHUNK: usize = 16;
 
 /// Staged evaluation with caches (module docs).
 #[derive(Debug)]
@@ -291,10 +343,17 @@ pub struct Pipeline {
     motion: Option<MotionStage>,
     dynamics: Option<(InverseDynamics, f64)>,
     solved: Option<Vec<FrameResult>>,
-    /// Solver options.
+    /// Solver options (default [`SolveOptions::fast`]: the fast solver, warm-started within
+    /// each chunk of frames; [`SolverKind::Clarabel`] solves every frame cold).
     pub solve_options: SolveOptions,
     /// Solve frames in parallel (native only; results are identical).
     pub parallel: bool,
+    /// Frames per warm-start chunk: the frames of a trial are cut into consecutive chunks of
+    /// this many, each solved in time order with the fast solver warm-started from the
+    /// previous frame (MODEL.md §5.5: "the previous frame's solution may seed the next") and
+    /// its first frame cold. Chunks are the unit of parallel work, and they do not depend on
+    /// the number of threads, so parallel, serial and browser results are identical.
+    pub warm_start_chunk: usize,
 }
 
 impl Pipeline {
@@ -310,8 +369,9 @@ impl Pipeline {
             motion: None,
             dynamics: None,
             solved: None,
-            solve_options: SolveOptions::default(),
+            solve_options: SolveOptions::fast(),
             parallel: true,
+            warm_start_chunk: DEFAULT_WARM_START_CHUNK,
         })
     }
 
@@ -415,8 +475,12 @@ impl Pipeline {
             Some(p) => p,
             None => postures_from_landmarks(&motion)?,
         };
-        let geometry = postures.iter().map(|p| self.model.frame(p)).collect();
-        self.motion = Some((motion, postures, phases, geometry, target_point));
+        let geometry: Vec<GeometryFrame> = postures.iter().map(|p| self.model.frame(p)).collect();
+        let systems = geometry
+            .iter()
+            .map(|g| geometry_system(&self.model, g))
+            .collect();
+        self.motion = Some((motion, postures, phases, geometry, target_point, systems));
         Ok(())
     }
 
@@ -447,7 +511,7 @@ impl Pipeline {
         if self.solved.is_some() {
             return Ok(());
         }
-        let (Some((_, _, _, geometry, _)), Some((id, _))) = (&self.motion, &self.dynamics) else {
+        let (Some((.., systems)), Some((id, _))) = (&self.motion, &self.dynamics) else {
             return Ok(());
         };
         let loads = if self.trial.dynamic {
@@ -458,67 +522,53 @@ impl Pipeline {
         let model = &self.model;
         let params = &self.trial.params;
         let opts = &self.solve_options;
-        let solve_frame = |i: usize| -> Result<FrameResult, PipelineError> {
-            let l = &loads[i];
-            let ext = ExternalLoads {
-                shoulder_force: l.shoulder.force_lab,
-                shoulder_moment: l.shoulder.moment_lab,
-                elbow_flexion_torque: l.elbow_flexion_torque_nm,
-            };
-            let problem = assemble(model, &geometry[i], &ext, params);
-            let s = solve_with(&problem, opts).map_err(|source| PipelineError::Solve {
-                frame: i + 1,
-                source,
-            })?;
-            let nmfp = (0..N_ELEMENTS)
-                .map(|k| {
-                    if problem.upper[k] > 0.0 {
-                        s.x[k] / problem.upper[k]
-                    } else {
-                        0.0
-                    }
-                })
-                .collect();
-            let gf = glenoid_frame(model, &geometry[i], params.stability_multiplier);
-            // J_gh = −G: the head's force on the glenoid.
-            let j = -Vec3::new(s.x[GH], s.x[GH + 1], s.x[GH + 2]);
-            Ok(FrameResult {
-                x: s.x.iter().copied().collect(),
-                nmfp,
-                gh_force_glenoid: [
-                    j.dot(&gf.compression),
-                    j.dot(&gf.superior),
-                    j.dot(&gf.anterior),
-                ],
-                status: s.status,
-                relative_residual: s.relative_residual,
-                infeasible_rows: s
-                    .infeasibility
-                    .map(|inf| inf.rows.iter().map(|(r, v)| (ROW_NAMES[*r], *v)).collect())
-                    .unwrap_or_default(),
-            })
+        let n = systems.len();
+        let chunk = self.warm_start_chunk.max(1);
+        // One chunk of frames in time order, warm-starting the fast solver (module docs of
+        // `solve::fast`); the problem buffer and the solver's workspace are reused.
+        let solve_chunk = |k: usize| -> Result<Vec<FrameResult>, PipelineError> {
+            let mut solver = FastSolver::new();
+            let mut problem = empty_problem();
+            let frames = k * chunk..(k * chunk + chunk).min(n);
+            let mut out = Vec::with_capacity(frames.len());
+            for i in frames {
+                let ext = external_loads(&loads[i]);
+                assemble_from(model, &systems[i], &ext, params, &mut problem);
+                let s = match opts.solver {
+                    SolverKind::Fast => solver.solve(&problem, opts),
+                    SolverKind::Clarabel => solve_with(&problem, opts),
+                }
+                .map_err(|source| PipelineError::Solve {
+                    frame: i + 1,
+                    source,
+                })?;
+                out.push(frame_result(&problem, &systems[i], params, s));
+            }
+            Ok(out)
         };
-        let n = geometry.len();
+        let n_chunks = n.div_ceil(chunk);
         #[cfg(not(target_arch = "wasm32"))]
-        let results: Vec<Result<FrameResult, PipelineError>> = if self.parallel {
+        let results: Vec<Result<Vec<FrameResult>, PipelineError>> = if self.parallel {
             use rayon::prelude::*;
-            (0..n).into_par_iter().map(solve_frame).collect()
+            (0..n_chunks).into_par_iter().map(solve_chunk).collect()
         } else {
-            (0..n).map(solve_frame).collect()
+            (0..n_chunks).map(solve_chunk).collect()
         };
         #[cfg(target_arch = "wasm32")]
-        let results: Vec<Result<FrameResult, PipelineError>> = (0..n).map(solve_frame).collect();
-        self.solved = Some(results.into_iter().collect::<Result<_, _>>()?);
+        let results: Vec<Result<Vec<FrameResult>, PipelineError>> =
+            (0..n_chunks).map(solve_chunk).collect();
+        let mut frames = Vec::with_capacity(n);
+        for r in results {
+            frames.extend(r?);
+        }
+        self.solved = Some(frames);
         Ok(())
     }
 
     /// The assembled system of frame `i` (0-based) for inspection (`run --dump-system`).
-    pub fn system(
-        &mut self,
-        i: usize,
-    ) -> Result<Option<crate::solve::ForceProblem>, PipelineError> {
+    pub fn system(&mut self, i: usize) -> Result<Option<ForceProblem>, PipelineError> {
         self.ensure_dynamics()?;
-        let (Some((_, _, _, geometry, _)), Some((id, _))) = (&self.motion, &self.dynamics) else {
+        let (Some((.., systems)), Some((id, _))) = (&self.motion, &self.dynamics) else {
             return Ok(None);
         };
         let loads = if self.trial.dynamic {
@@ -526,22 +576,32 @@ impl Pipeline {
         } else {
             &id.static_loads
         };
-        let (Some(g), Some(l)) = (geometry.get(i), loads.get(i)) else {
+        let (Some(g), Some(l)) = (systems.get(i), loads.get(i)) else {
             return Ok(None);
         };
-        let ext = ExternalLoads {
-            shoulder_force: l.shoulder.force_lab,
-            shoulder_moment: l.shoulder.moment_lab,
-            elbow_flexion_torque: l.elbow_flexion_torque_nm,
-        };
-        Ok(Some(assemble(&self.model, g, &ext, &self.trial.params)))
+        let mut problem = empty_problem();
+        assemble_from(
+            &self.model,
+            g,
+            &external_loads(l),
+            &self.trial.params,
+            &mut problem,
+        );
+        Ok(Some(problem))
+    }
+
+    /// The solved frames, running the stages that are not cached; unlike
+    /// [`Pipeline::evaluate`] nothing is copied (for live use after a parameter change).
+    pub fn frames(&mut self) -> Result<&[FrameResult], PipelineError> {
+        self.ensure_solved()?;
+        Ok(self.solved.as_deref().unwrap_or_default())
     }
 
     /// Run the stages that are not cached and return the evaluation.
     pub fn evaluate(&mut self) -> Result<Evaluation, PipelineError> {
         self.ensure_solved()?;
         let (
-            Some((motion, postures, phases, geometry, target_point)),
+            Some((motion, postures, phases, geometry, target_point, _)),
             Some((id, load_kg)),
             Some(frames),
         ) = (&self.motion, &self.dynamics, &self.solved)

@@ -312,9 +312,7 @@ fn scan_parameters(sec: &[u8], big_endian: bool) -> Result<Vec<(String, String, 
         // dimensions, data and a description.
         let mut at = name_end + 2;
         if id > 0 {
-            let ty = *sec
-                .get(at)
-                .ok_or_else(|| bad("a parameter has no type"))? as i8;
+            let ty = *sec.get(at).ok_or_else(|| bad("a parameter has no type"))? as i8;
             if !matches!(ty, -1 | 1 | 2 | 4) {
                 return Err(format!(
                     "parameter {shown} has data type {ty} (a C3D type is -1, 1, 2 or 4); the file is malformed"
@@ -334,7 +332,11 @@ fn scan_parameters(sec: &[u8], big_endian: bool) -> Result<Vec<(String, String, 
                 .ok_or_else(|| format!("parameter {shown} has dimensions whose product overflows; the file is malformed"))?;
             let size = elems
                 .checked_mul(usize::from(ty.unsigned_abs()))
-                .ok_or_else(|| format!("parameter {shown} has a data size that overflows; the file is malformed"))?;
+                .ok_or_else(|| {
+                    format!(
+                        "parameter {shown} has a data size that overflows; the file is malformed"
+                    )
+                })?;
             let data = at + 2 + ndims;
             if data.saturating_add(size) >= sec.len() {
                 return Err(format!(

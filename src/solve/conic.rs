@@ -90,7 +90,9 @@ impl SolveStatus {
 }
 
 /// Which solver runs a [`ForceProblem`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize,
+)]
 #[serde(rename_all = "kebab-case")]
 pub enum SolverKind {
     /// The Clarabel interior-point adapter (this module): the reference.

@@ -252,6 +252,23 @@ pub struct GlenoidFrame {
     pub directions: [Vec3; 8],
 }
 
+/// The eight stability directions S_j = n_g + ϑ r_j d_j (MODEL.md §5.4, dissertation eqs
+/// 3.16–3.17), d_j at compass angle 45°·(j − 1) from `superior` towards `anterior`.
+pub fn stability_directions(
+    compression: Vec3,
+    superior: Vec3,
+    anterior: Vec3,
+    theta: f64,
+) -> [Vec3; 8] {
+    let mut s = [Vec3::zeros(); 8];
+    for (j, sj) in s.iter_mut().enumerate() {
+        let a = (45.0 * j as f64).to_radians();
+        let d = superior * a.cos() + anterior * a.sin();
+        *sj = compression + d * (theta * STABILITY_RATIOS[j]);
+    }
+    s
+}
+
 /// The glenoid frame and the eight stability directions S_j with ϑ = `theta` applied.
 pub fn glenoid_frame(model: &Model, frame: &GeometryFrame, theta: f64) -> GlenoidFrame {
     let scap = frame.poses.get(Bone::Scapula);
@@ -264,29 +281,40 @@ pub fn glenoid_frame(model: &Model, frame: &GeometryFrame, theta: f64) -> Glenoi
     if ant.dot(&z_s) < 0.0 {
         ant = -ant;
     }
-    let mut s = [Vec3::zeros(); 8];
-    for (j, sj) in s.iter_mut().enumerate() {
-        let a = (45.0 * j as f64).to_radians();
-        let d = sup * a.cos() + ant * a.sin();
-        *sj = n_g + d * (theta * STABILITY_RATIOS[j]);
-    }
     GlenoidFrame {
         compression: n_g,
         superior: sup,
         anterior: ant,
-        directions: s,
+        directions: stability_directions(n_g, sup, ant, theta),
     }
 }
 
-/// Assemble the frame's force problem (module docs).
-pub fn assemble(
-    model: &Model,
-    frame: &GeometryFrame,
-    loads: &ExternalLoads,
-    params: &SystemParameters,
-) -> ForceProblem {
+impl GlenoidFrame {
+    /// The same frame with the stability directions for another ϑ.
+    pub fn with_multiplier(&self, theta: f64) -> GlenoidFrame {
+        GlenoidFrame {
+            directions: stability_directions(self.compression, self.superior, self.anterior, theta),
+            ..*self
+        }
+    }
+}
+
+/// The part of a frame's system that depends on its geometry alone (MODEL.md §5.2): every
+/// column of A except the stability cone, and the glenoid frame. A pipeline computes it once
+/// per frame and completes the system for each load and parameter set with
+/// [`assemble_from`], so that changing ϑ, a bound or the load re-assembles nothing geometric.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GeometrySystem {
+    /// A [22 × 60] with the stability columns 52–59 zero (they depend on ϑ).
+    pub a: DMatrix<f64>,
+    /// The glenoid frame (its `directions` for ϑ = 1).
+    pub glenoid: GlenoidFrame,
+}
+
+/// The geometric part of a frame's system (module docs: muscle columns by the force-on-bodies
+/// rule, ligament, joint contact and scapulothoracic columns).
+pub fn geometry_system(model: &Model, frame: &GeometryFrame) -> GeometrySystem {
     let mut a = DMatrix::<f64>::zeros(N_ROWS, N_UNKNOWNS);
-    let mut b = DVector::<f64>::zeros(N_ROWS);
     let poses = &frame.poses;
     let gh = poses.get(Bone::Humerus).origin;
     let acj = poses.get(Bone::Scapula).origin;
@@ -376,53 +404,121 @@ pub fn assemble(
             set3(&mut a, 10, ST + k, &(p - acj).cross(&n));
         }
     }
+    GeometrySystem {
+        a,
+        glenoid: glenoid_frame(model, frame, 1.0),
+    }
+}
+
+/// An empty problem of the shoulder's shape, to be filled by [`assemble_from`].
+pub fn empty_problem() -> ForceProblem {
+    ForceProblem {
+        a: DMatrix::zeros(N_ROWS, N_UNKNOWNS),
+        b: DVector::zeros(N_ROWS),
+        lower: vec![0.0; N_UNKNOWNS],
+        upper: vec![0.0; N_UNKNOWNS],
+        objective: Objective::CubicStress {
+            weights: Vec::with_capacity(N_ELEMENTS),
+        },
+    }
+}
+
+/// Completes a frame's system in `out` (its buffers reused, no allocation once they have the
+/// shoulder's shape): A from `system` with the stability columns for ϑ (rows 19–21:
+/// −S_j), b from the loads (rows 0–6), the bounds of MODEL.md §5.3 and the objective.
+pub fn assemble_from(
+    model: &Model,
+    system: &GeometrySystem,
+    loads: &ExternalLoads,
+    params: &SystemParameters,
+    out: &mut ForceProblem,
+) {
+    if out.a.shape() == system.a.shape() {
+        out.a.copy_from(&system.a);
+    } else {
+        out.a = system.a.clone();
+    }
     // Stability cone.
-    let s = glenoid_frame(model, frame, params.stability_multiplier).directions;
+    let s = system
+        .glenoid
+        .with_multiplier(params.stability_multiplier)
+        .directions;
     for (j, sj) in s.iter().enumerate() {
-        set3(&mut a, 19, STAB + j, &(-sj));
+        for k in 0..3 {
+            out.a[(19 + k, STAB + j)] += -sj[k];
+        }
     }
     // Right-hand side.
-    b[0] = loads.elbow_flexion_torque;
+    if out.b.len() != N_ROWS {
+        out.b = DVector::zeros(N_ROWS);
+    }
+    out.b.fill(0.0);
+    out.b[0] = loads.elbow_flexion_torque;
     for k in 0..3 {
-        b[1 + k] = loads.shoulder_force[k];
-        b[4 + k] = loads.shoulder_moment[k];
+        out.b[1 + k] = loads.shoulder_force[k];
+        out.b[4 + k] = loads.shoulder_moment[k];
     }
     // Bounds.
-    let mut lower = vec![f64::NEG_INFINITY; N_UNKNOWNS];
-    let mut upper = vec![f64::INFINITY; N_UNKNOWNS];
+    out.lower.clear();
+    out.lower.resize(N_UNKNOWNS, f64::NEG_INFINITY);
+    out.upper.clear();
+    out.upper.resize(N_UNKNOWNS, f64::INFINITY);
     for (i, e) in model.elements.iter().enumerate() {
-        lower[i] = 0.0;
-        upper[i] = if params.disabled[i] {
+        out.lower[i] = 0.0;
+        out.upper[i] = if params.disabled[i] {
             0.0
         } else {
             SPECIFIC_TENSION_N_PER_CM2 * e.pcsa_cm2 * params.strength_scale * params.bound_scale[i]
         };
     }
     for j in LIGAMENTS..GH {
-        lower[j] = 0.0;
-        upper[j] = 0.0;
+        out.lower[j] = 0.0;
+        out.upper[j] = 0.0;
     }
-    for l in lower.iter_mut().skip(ST) {
+    for l in out.lower.iter_mut().skip(ST) {
         *l = 0.0;
     }
-    let weights: Vec<(usize, f64)> = model
-        .elements
-        .iter()
-        .enumerate()
-        .map(|(i, e)| (i, 1.0 / e.pcsa_cm2))
-        .collect();
-    let objective = match params.objective {
-        ObjectiveKind::Cubic => Objective::CubicStress { weights },
-        ObjectiveKind::SquaredStress => Objective::SquaredStress { weights },
-        ObjectiveKind::SquaredForce => Objective::SquaredForce {
-            indices: (0..N_ELEMENTS).collect(),
-        },
+    let weights = |w: &mut Vec<(usize, f64)>| {
+        w.clear();
+        w.extend(
+            model
+                .elements
+                .iter()
+                .enumerate()
+                .map(|(i, e)| (i, 1.0 / e.pcsa_cm2)),
+        );
     };
-    ForceProblem {
-        a,
-        b,
-        lower,
-        upper,
-        objective,
+    match (params.objective, &mut out.objective) {
+        (ObjectiveKind::Cubic, Objective::CubicStress { weights: w })
+        | (ObjectiveKind::SquaredStress, Objective::SquaredStress { weights: w }) => weights(w),
+        (ObjectiveKind::SquaredForce, Objective::SquaredForce { indices }) => {
+            indices.clear();
+            indices.extend(0..N_ELEMENTS);
+        }
+        (kind, objective) => {
+            let mut w = Vec::with_capacity(N_ELEMENTS);
+            weights(&mut w);
+            *objective = match kind {
+                ObjectiveKind::Cubic => Objective::CubicStress { weights: w },
+                ObjectiveKind::SquaredStress => Objective::SquaredStress { weights: w },
+                ObjectiveKind::SquaredForce => Objective::SquaredForce {
+                    indices: (0..N_ELEMENTS).collect(),
+                },
+            };
+        }
     }
+}
+
+/// Assemble the frame's force problem (module docs): [`geometry_system`] then
+/// [`assemble_from`].
+pub fn assemble(
+    model: &Model,
+    frame: &GeometryFrame,
+    loads: &ExternalLoads,
+    params: &SystemParameters,
+) -> ForceProblem {
+    let system = geometry_system(model, frame);
+    let mut out = empty_problem();
+    assemble_from(model, &system, loads, params, &mut out);
+    out
 }

@@ -381,8 +381,7 @@ impl FastSolver {
     /// whether the structure equals that of the previous solve.
     fn setup(&mut self, problem: &ForceProblem) -> bool {
         let (m, n) = problem.a.shape();
-        let (weights, indices, power): (&[(usize, f64)], &[usize], i32) = match &problem.objective
-        {
+        let (weights, indices, power): (&[(usize, f64)], &[usize], i32) = match &problem.objective {
             Objective::CubicStress { weights } => (weights, &[], 3),
             Objective::SquaredStress { weights } => (weights, &[], 2),
             Objective::SquaredForce { indices } => (&[], indices, 2),
@@ -427,45 +426,99 @@ impl FastSolver {
         self.m = m;
         let (nb, nf) = (self.b_idx.len(), self.f_idx.len());
 
-        // Row scales (1 / largest coefficient) and the force scale from the minimum-norm
-        // solution of the row-scaled system, as `Scaling::of` (there by SVD, here by the
-        // normal equations, which is enough for a scale).
+        // Row scales: 1 / the row's largest coefficient (as `Scaling::of`).
+        let a = problem.a.as_slice(); // column-major, m × n
         fit(&mut self.row_scale, m);
-        for k in 0..m {
-            let big = (0..n).fold(0.0f64, |acc, j| acc.max(problem.a[(k, j)].abs()));
-            self.row_scale[k] = if big > 0.0 { 1.0 / big } else { 1.0 };
-        }
-        fit(&mut self.schur, m * m);
-        fit(&mut self.tmp_m, m);
-        for r in 0..m {
-            for c in 0..=r {
-                let mut v = 0.0;
-                for j in 0..n {
-                    v += problem.a[(r, j)] * problem.a[(c, j)];
-                }
-                v *= self.row_scale[r] * self.row_scale[c];
-                self.schur[c * m + r] = v;
-                self.schur[r * m + c] = v;
+        for j in 0..n {
+            for (big, v) in self.row_scale.iter_mut().zip(&a[j * m..j * m + m]) {
+                *big = big.max(v.abs());
             }
-            self.tmp_m[r] = problem.b[r] * self.row_scale[r];
         }
-        let trace: f64 = (0..m).map(|k| self.schur[k * m + k]).sum();
-        for k in 0..m {
-            self.schur[k * m + k] += 1e-12 * trace.max(f64::MIN_POSITIVE);
+        for rs in self.row_scale.iter_mut() {
+            *rs = if *rs > 0.0 { 1.0 / *rs } else { 1.0 };
         }
+        // Row-scaled columns and right-hand side, the fixed unknowns moved over.
+        fit(&mut self.ab, m * nb);
+        fit(&mut self.af, m * nf);
+        fit(&mut self.bt, m);
+        self.bt.copy_from_slice(problem.b.as_slice());
+        for j in 0..n {
+            if self.role[j] == Role::Fixed && problem.lower[j] != 0.0 {
+                let l = problem.lower[j];
+                for (b, v) in self.bt.iter_mut().zip(&a[j * m..j * m + m]) {
+                    *b -= v * l;
+                }
+            }
+        }
+        for (b, rs) in self.bt.iter_mut().zip(&self.row_scale) {
+            *b *= rs;
+        }
+        for (c, &j) in self.b_idx.iter().enumerate() {
+            let col = &a[j * m..j * m + m];
+            for ((o, v), rs) in self.ab[c * m..c * m + m]
+                .iter_mut()
+                .zip(col)
+                .zip(&self.row_scale)
+            {
+                *o = v * rs;
+            }
+        }
+        for (c, &j) in self.f_idx.iter().enumerate() {
+            let col = &a[j * m..j * m + m];
+            for ((o, v), rs) in self.af[c * m..c * m + m]
+                .iter_mut()
+                .zip(col)
+                .zip(&self.row_scale)
+            {
+                *o = v * rs;
+            }
+        }
+        self.householder_qr(m, nf, nb);
+        let mr = m - self.rank;
+        fit(&mut self.schur, mr * mr);
+        fit(&mut self.x, nb);
+
+        // Force and stress scales from the minimum-norm solution of the reduced rows
+        // (`Scaling::of` takes the minimum-norm solution of all rows by SVD; either is a scale).
+        let r0 = self.rank;
+        for c in 0..nb {
+            let col = &self.ab[c * m + r0..c * m + m];
+            for jj in 0..mr {
+                let v = col[jj];
+                if v == 0.0 {
+                    continue;
+                }
+                for (o, w) in self.schur[jj * mr + jj..jj * mr + mr]
+                    .iter_mut()
+                    .zip(&col[jj..])
+                {
+                    *o += v * w;
+                }
+            }
+        }
+        let trace: f64 = (0..mr).map(|k| self.schur[k * mr + k]).sum();
+        for k in 0..mr {
+            self.schur[k * mr + k] += 1e-12 * trace.max(f64::MIN_POSITIVE);
+        }
+        fit(&mut self.tmp_m, m);
         let sane = |v: f64| v.is_finite() && v > 1e-12 && v < 1e12;
         let mut force_scale = 0.0f64;
         let mut stress_scale = 0.0f64;
-        if m > 0 && cholesky(&mut self.schur, m) {
-            cholesky_solve(&self.schur, m, &mut self.tmp_m);
-            for j in 0..n {
-                let mut xj = 0.0;
-                for k in 0..m {
-                    xj += problem.a[(k, j)] * self.row_scale[k] * self.tmp_m[k];
-                }
-                force_scale = force_scale.max(xj.abs());
-                stress_scale = stress_scale.max((self.coef[j] * xj).abs());
+        if cholesky(&mut self.schur, mr) {
+            let w = &mut self.tmp_m[..mr];
+            w.copy_from_slice(&self.bt[r0..m]);
+            cholesky_solve(&self.schur, mr, w);
+            for c in 0..nb {
+                let col = &self.ab[c * m + r0..c * m + m];
+                let xc: f64 = col.iter().zip(w.iter()).map(|(a, w)| a * w).sum();
+                self.x[c] = xc;
+                force_scale = force_scale.max(xc.abs());
+                stress_scale = stress_scale.max((self.coef[self.b_idx[c]] * xc).abs());
             }
+            let mut t = std::mem::take(&mut self.tmp_m);
+            self.free_from_bounded(&mut t);
+            force_scale = t[..r0].iter().fold(force_scale, |acc, v| acc.max(v.abs()));
+            self.tmp_m = t;
         }
         if !sane(force_scale) {
             force_scale = problem
@@ -487,43 +540,22 @@ impl FastSolver {
         self.fs = force_scale;
         let fs = force_scale;
         self.obj_scale = stress_scale.powi(power);
-
-        // Columns, scaled: ãb, ãf; b̃ with the fixed unknowns moved over.
-        fit(&mut self.ab, m * nb);
-        fit(&mut self.af, m * nf);
-        fit(&mut self.bt, m);
-        for k in 0..m {
-            let rs = self.row_scale[k];
-            let mut bk = problem.b[k];
-            for j in 0..n {
-                if self.role[j] == Role::Fixed {
-                    bk -= problem.a[(k, j)] * problem.lower[j];
-                }
-            }
-            self.bt[k] = bk * rs / fs;
-            for (c, &j) in self.b_idx.iter().enumerate() {
-                self.ab[c * m + k] = problem.a[(k, j)] * rs;
-            }
-            for (c, &j) in self.f_idx.iter().enumerate() {
-                self.af[c * m + k] = problem.a[(k, j)] * rs;
-            }
+        for b in self.bt.iter_mut() {
+            *b /= fs;
         }
         // Scaled objective coefficients and bounds of the bounded unknowns (the coefficients
         // are gathered in place: b_idx is increasing, so c ≤ j never overwrites unread ones).
-        let stress = stress_scale;
         fit(&mut self.lo, nb);
         fit(&mut self.hi, nb);
         for (c, &j) in self.b_idx.iter().enumerate() {
             self.lo[c] = problem.lower[j] / fs;
             self.hi[c] = problem.upper[j] / fs;
-            self.coef[c] = self.coef[j] * fs / stress;
+            self.coef[c] = self.coef[j] * fs / stress_scale;
         }
         self.coef.truncate(nb);
 
-        self.householder_qr(m, nf, nb);
         let mr = m - self.rank;
         for v in [
-            &mut self.x,
             &mut self.zl,
             &mut self.zu,
             &mut self.grad,
@@ -558,7 +590,6 @@ impl FastSolver {
         ] {
             fit(v, mr);
         }
-        fit(&mut self.schur, mr * mr);
         same
     }
 
@@ -610,25 +641,47 @@ impl FastSolver {
             let vtv: f64 = self.hv[base + k..base + m].iter().map(|v| v * v).sum();
             let beta = if vtv > 0.0 { 2.0 / vtv } else { 0.0 };
             self.hbeta[k] = beta;
-            let reflect = |col: &mut [f64], hv: &[f64]| {
-                let dot: f64 = (k..m).map(|r| hv[base + r] * col[r]).sum();
+            let v = &self.hv[base + k..base + m];
+            let reflect = |col: &mut [f64]| {
+                let col = &mut col[k..m];
+                let dot: f64 = v.iter().zip(col.iter()).map(|(a, b)| a * b).sum();
                 let s = beta * dot;
-                for r in k..m {
-                    col[r] -= s * hv[base + r];
+                for (x, h) in col.iter_mut().zip(v) {
+                    *x -= s * h;
                 }
             };
-            for c in k..nf {
-                let (col, hv) = (&mut self.af[c * m..c * m + m], &self.hv);
-                reflect(col, hv);
+            for col in self.af[k * m..nf * m].chunks_exact_mut(m) {
+                reflect(col);
             }
-            for c in 0..nb {
-                let (col, hv) = (&mut self.ab[c * m..c * m + m], &self.hv);
-                reflect(col, hv);
+            for col in self.ab[..nb * m].chunks_exact_mut(m) {
+                reflect(col);
             }
-            reflect(&mut self.bt, &self.hv);
+            reflect(&mut self.bt);
             rank = k + 1;
         }
         self.rank = rank;
+    }
+
+    /// The free unknowns that meet the first `rank` rows of `Qᵀ (Ã x − b̃)` for the bounded
+    /// unknowns in `self.x`: `R x_F = c − T x_B` by back substitution, into `t[..rank]` in the
+    /// pivoted order (`t[k]` is free unknown `f_idx[perm[k]]`; those beyond the rank are 0).
+    fn free_from_bounded(&self, t: &mut Vec<f64>) {
+        let (m, r) = (self.m, self.rank);
+        fit(t, m);
+        t[..r].copy_from_slice(&self.bt[..r]);
+        for c in 0..self.x.len() {
+            let xc = self.x[c];
+            for (tk, a) in t[..r].iter_mut().zip(&self.ab[c * m..c * m + r]) {
+                *tk -= a * xc;
+            }
+        }
+        for k in (0..r).rev() {
+            let mut v = t[k];
+            for q in k + 1..r {
+                v -= self.af[q * m + k] * t[q];
+            }
+            t[k] = v / self.af[k * m + k];
+        }
     }
 
     /// Applies `Q` (`transpose` false) or `Qᵀ` to a vector of length m.
@@ -755,7 +808,7 @@ impl FastSolver {
 
             // Predictor (affine scaling): complementarity targets 0.
             self.complementarity_targets(0.0, false);
-            self.direction();
+            self.direction(false);
             let alpha_aff = self.step_to_boundary().min(1.0);
             let mut comp_aff = 0.0;
             for c in 0..nb {
@@ -779,13 +832,13 @@ impl FastSolver {
             self.dzl_aff.copy_from_slice(&self.dzl);
             self.dzu_aff.copy_from_slice(&self.dzu);
             self.complementarity_targets(target, true);
-            self.direction();
+            self.direction(true);
             let mut alpha = self.line_search(target);
             if alpha < MIN_CORRECTOR_STEP {
                 // The corrector does not reduce the residual: take the plain Newton step for
                 // the same target (a descent direction of the residual norm).
                 self.complementarity_targets(target, false);
-                self.direction();
+                self.direction(true);
                 alpha = self.line_search(target);
             }
             if !alpha.is_finite()
@@ -919,22 +972,8 @@ impl FastSolver {
     /// until `‖F_τ(w + α Δw)‖ ≤ (1 − 0.01 α) ‖F_τ(w)‖` with the complementarity target τ.
     /// Returns the accepted α, or the last one tried when none was accepted (then below
     /// [`MIN_CORRECTOR_STEP`]).
+    /// Needs `atdy`, `adx` from [`FastSolver::direction`] with `refine`.
     fn line_search(&mut self, target: f64) -> f64 {
-        let nb = self.x.len();
-        let (m, r0) = (self.m, self.rank);
-        // Āᵀ Δy and Ā Δx, so that each trial α costs O(n).
-        for c in 0..nb {
-            let col = &self.ab[c * m + r0..c * m + m];
-            self.atdy[c] = col.iter().zip(&self.dy).map(|(a, y)| a * y).sum();
-        }
-        self.adx.iter_mut().for_each(|v| *v = 0.0);
-        for c in 0..nb {
-            let xc = self.dx[c];
-            let col = &self.ab[c * m + r0..c * m + m];
-            for (r, a) in self.adx.iter_mut().zip(col) {
-                *r += a * xc;
-            }
-        }
         let phi0 = self.merit(0.0, target);
         let mut alpha = (STEP_FRACTION * self.step_to_boundary()).min(1.0);
         while alpha >= MIN_CORRECTOR_STEP * 0.5 {
@@ -1016,14 +1055,18 @@ impl FastSolver {
 
     /// The Newton direction for the complementarity targets in `rcl`, `rcu` (module docs):
     /// `r_x = −r_d + r_cl / s_l − r_cu / s_u`, then `(Δx, Δy)` from
-    /// `D Δx − Āᵀ Δy = r_x`, `Ā Δx = −r_p` (regularised solve plus [`REFINE_STEPS`] steps of
-    /// iterative refinement against the unregularised system), then
+    /// `D Δx − Āᵀ Δy = r_x`, `Ā Δx = −r_p` (regularised solve), then
     /// `Δz_l = (r_cl − z_l Δx) / s_l`, `Δz_u = (r_cu + z_u Δx) / s_u`.
-    fn direction(&mut self) {
+    ///
+    /// With `refine`, up to [`REFINE_STEPS`] steps of iterative refinement against the
+    /// unregularised system follow while its residual is above rounding level, and `atdy`,
+    /// `adx` are left holding `Āᵀ Δy` and `Ā Δx` for the line search.
+    fn direction(&mut self, refine: bool) {
         let nb = self.x.len();
         let mr = self.y.len();
         let m = self.m;
         let r0 = self.rank;
+        let mut scale = 0.0f64;
         for c in 0..nb {
             let mut r = -self.rd[c];
             if self.lo[c].is_finite() {
@@ -1033,9 +1076,11 @@ impl FastSolver {
                 r -= self.rcu[c] / (self.hi[c] - self.x[c]);
             }
             self.rx[c] = r;
+            scale = scale.max(r.abs());
         }
         for (h, r) in self.rhs.iter_mut().zip(&self.rp) {
             *h = -r;
+            scale = scale.max(r.abs());
         }
         let kkt = Kkt {
             ab: &self.ab,
@@ -1046,27 +1091,38 @@ impl FastSolver {
             schur: &self.schur,
         };
         kkt.solve(&self.rx, &self.rhs, &mut self.dx, &mut self.dy);
-        for _ in 0..REFINE_STEPS {
-            // Residuals of the unregularised system at (Δx, Δy).
-            for c in 0..nb {
-                let col = &self.ab[c * m + r0..c * m + m];
-                let aty: f64 = col.iter().zip(&self.dy).map(|(a, y)| a * y).sum();
-                self.e1[c] = self.rx[c] - (self.d[c] * self.dx[c] - aty);
-            }
-            self.e2.copy_from_slice(&self.rhs);
-            for c in 0..nb {
-                let xc = self.dx[c];
-                let col = &self.ab[c * m + r0..c * m + m];
-                for (e, a) in self.e2.iter_mut().zip(col) {
-                    *e -= a * xc;
+        if refine {
+            for step in 0..=REFINE_STEPS {
+                // Āᵀ Δy, Ā Δx and the residuals of the unregularised system.
+                self.adx.iter_mut().for_each(|v| *v = 0.0);
+                let mut err = 0.0f64;
+                for c in 0..nb {
+                    let col = &self.ab[c * m + r0..c * m + m];
+                    let aty: f64 = col.iter().zip(&self.dy).map(|(a, y)| a * y).sum();
+                    self.atdy[c] = aty;
+                    let e = self.rx[c] - (self.d[c] * self.dx[c] - aty);
+                    self.e1[c] = e;
+                    err = err.max(e.abs());
+                    let xc = self.dx[c];
+                    for (r, a) in self.adx.iter_mut().zip(col) {
+                        *r += a * xc;
+                    }
                 }
-            }
-            kkt.solve(&self.e1, &self.e2, &mut self.ddx, &mut self.ddy);
-            for c in 0..nb {
-                self.dx[c] += self.ddx[c];
-            }
-            for k in 0..mr {
-                self.dy[k] += self.ddy[k];
+                for k in 0..mr {
+                    let e = self.rhs[k] - self.adx[k];
+                    self.e2[k] = e;
+                    err = err.max(e.abs());
+                }
+                if step == REFINE_STEPS || err <= 1e-14 * scale {
+                    break;
+                }
+                kkt.solve(&self.e1, &self.e2, &mut self.ddx, &mut self.ddy);
+                for c in 0..nb {
+                    self.dx[c] += self.ddx[c];
+                }
+                for k in 0..mr {
+                    self.dy[k] += self.ddy[k];
+                }
             }
         }
         for c in 0..nb {
@@ -1113,7 +1169,7 @@ impl FastSolver {
     /// The full `x` in the problem's units from the converged point: bounded unknowns unscaled
     /// and clamped, fixed ones at their value, free ones from `R x_F = c − T x_B`.
     fn finish(&mut self, problem: &ForceProblem) -> Solution {
-        let (m, n) = (self.m, self.n);
+        let n = self.n;
         let fs = self.fs;
         let mut x = DVector::zeros(n);
         for j in 0..n {
@@ -1124,27 +1180,13 @@ impl FastSolver {
         for (c, &j) in self.b_idx.iter().enumerate() {
             x[j] = (self.x[c] * fs).clamp(problem.lower[j], problem.upper[j]);
         }
-        // c − T x_B over the first `rank` rows (T from the clamped x_B, in scaled units).
-        let r = self.rank;
-        let mut t = std::mem::take(&mut self.tmp_m);
-        fit(&mut t, m);
-        t[..r].copy_from_slice(&self.bt[..r]);
+        // x_F from R x_F = c − T x_B with the clamped x_B.
         for (c, &j) in self.b_idx.iter().enumerate() {
-            let xc = x[j] / fs;
-            for (k, tk) in t.iter_mut().enumerate().take(r) {
-                *tk -= self.ab[c * m + k] * xc;
-            }
+            self.x[c] = x[j] / fs;
         }
-        // Back substitution with R (upper triangle of af, diagonal −alpha stored in af after
-        // the reflections); pivoted columns beyond the rank stay 0.
-        for k in (0..r).rev() {
-            let mut v = t[k];
-            for q in k + 1..r {
-                v -= self.af[q * m + k] * t[q];
-            }
-            t[k] = v / self.af[k * m + k];
-        }
-        for k in 0..r {
+        let mut t = std::mem::take(&mut self.tmp_m);
+        self.free_from_bounded(&mut t);
+        for k in 0..self.rank {
             x[self.f_idx[self.perm[k]]] = t[k] * fs;
         }
         self.tmp_m = t;

@@ -43,8 +43,8 @@ mod problem;
 mod reference;
 
 pub use conic::{solve, solve_with, Solution, SolveOptions, SolveStatus, SolverKind};
-pub use fast::{FastSolver, FAST_DUAL_TOL, FAST_MAX_ITER, FAST_MU_TOL, WARM_MU, WARM_SLACK};
 pub use diagnose::Infeasibility;
+pub use fast::{FastSolver, FAST_DUAL_TOL, FAST_MAX_ITER, FAST_MU_TOL, WARM_MU, WARM_SLACK};
 pub use kkt::{check_kkt, check_kkt_at, KktReport, ACTIVE_REL, BOUND_TOL};
 pub use problem::{ForceProblem, Objective, SolveError};
 pub use reference::{solve_reference, REFERENCE_MAX_N};
