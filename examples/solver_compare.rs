@@ -141,7 +141,10 @@ fn main() {
         }
         let its: Vec<u32> = sols.iter().map(|s| s.iterations).collect();
         let retried: Vec<usize> = (0..n).filter(|&i| its[i] > 80).collect();
-        println!("{name} retried {retried:?}");
+        println!(
+            "{name} retried {retried:?} polished {}",
+            sols.iter().filter(|s| s.polished).count()
+        );
         println!("{name} its {its:?}");
         println!("{name}: max obj rel {mo:.2e}, max force diff {mf:.2e} N, stab diff {mc:.2e}, max it {it}, mean it {:.1}, fallbacks {fb}, infeasible {inf:?}", its.iter().sum::<u32>() as f64 / n as f64);
     }

@@ -142,6 +142,8 @@ pub struct FrameResult {
     pub relative_residual: f64,
     /// Equality rows that cannot be met (infeasible frames): (row name, residual).
     pub infeasible_rows: Vec<(&'static str, f64)>,
+    /// The solver whose answer this is (Clarabel also where the fast solver fell back to it).
+    pub solver: SolverKind,
 }
 
 /// Per-trial summaries (MODEL.md §8).
@@ -301,6 +303,7 @@ fn frame_result(
             .infeasibility
             .map(|inf| inf.rows.iter().map(|(r, v)| (ROW_NAMES[*r], *v)).collect())
             .unwrap_or_default(),
+        solver: s.solver,
         x: s.x.data.into(),
     }
 }

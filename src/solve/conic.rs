@@ -114,6 +114,10 @@ impl SolverKind {
     }
 }
 
+/// A frame that Clarabel reports solved but whose clamped `x` misses the rows by more than this
+/// (relative residual, [`ForceProblem::residual`]) is treated as not solved and diagnosed.
+pub const MAX_SOLVED_RESIDUAL: f64 = 1e-6;
+
 /// Solver settings. The defaults suit the 22 × 60 shoulder system.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SolveOptions {
@@ -218,6 +222,11 @@ pub(crate) fn solve_clarabel(
             x = p;
             polished = true;
         }
+    }
+    if status.is_solved() && problem.residual(&x).1 > MAX_SOLVED_RESIDUAL {
+        // Clarabel can report a nearly infeasible problem solved with an iterate well outside
+        // the bounds; clamped into them it no longer meets the rows, so it is no solution.
+        status = SolveStatus::NumericalError;
     }
     if !status.is_solved() && options.diagnose_infeasibility {
         if let Some(diag) = diagnose(problem, &scaling, options)? {

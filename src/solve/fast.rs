@@ -83,6 +83,21 @@ const REGULARISATION: f64 = 1e-8;
 /// Below this step the Mehrotra corrector is replaced by the plain Newton direction.
 const MIN_CORRECTOR_STEP: f64 = 1e-3;
 
+/// With polishing, the interior-point method stops when the mean complementarity is below this
+/// (and the dual residual below [`POLISH_DUAL_TOL`]); the refinement finishes the job.
+pub const POLISH_MU_TOL: f64 = 1e-10;
+
+/// See [`POLISH_MU_TOL`].
+pub const POLISH_DUAL_TOL: f64 = 1e-9;
+
+/// Polishing: the proximal weight (scaled units) on free unknowns without an objective term,
+/// whose optimum is not unique; it changes the path, not the limit.
+const POLISH_PROXIMAL: f64 = 1e-4;
+
+/// Polishing snaps a cubic unknown onto a zero lower bound when Newton shrinks it by 40 % or
+/// more while it is below this (scaled units).
+const POLISH_SNAP: f64 = 1e-3;
+
 /// Iterative refinement steps per Newton direction.
 const REFINE_STEPS: usize = 2;
 
@@ -171,6 +186,16 @@ pub struct FastSolver {
     ddx: Vec<f64>,
     aty: Vec<f64>,
     atdy: Vec<f64>,
+    // Polishing: -1 pinned at the lower bound, +1 at the upper, 0 free; released unknowns are
+    // not snapped again; the interior-point answer is kept to fall back on.
+    pin: Vec<i8>,
+    released: Vec<bool>,
+    x_ipm: Vec<f64>,
+    zl_ipm: Vec<f64>,
+    zu_ipm: Vec<f64>,
+    y_ipm: Vec<f64>,
+    /// Mean complementarity of the converged point.
+    mu_final: f64,
     // Work (rows).
     rp: Vec<f64>,
     rhs: Vec<f64>,
@@ -332,16 +357,31 @@ impl FastSolver {
         } else {
             self.cold_point();
         }
-        let mut outcome = self.iterate(options);
+        // With polishing, the interior-point method stops at the looser tolerances and the
+        // active-set Newton refinement finishes; without it (or when the refinement is not
+        // kept) the method goes on to the tight ones.
+        let first = if options.polish {
+            (POLISH_MU_TOL, POLISH_DUAL_TOL)
+        } else {
+            (FAST_MU_TOL, FAST_DUAL_TOL)
+        };
+        self.last_iterations = 0;
+        let mut outcome = self.iterate(options, first);
         if outcome == Outcome::Failed && self.last_warm {
             // A warm start that went wrong must not decide the frame: retry cold.
-            let warm_iterations = self.last_iterations;
             self.cold_point();
-            outcome = self.iterate(options);
-            self.last_iterations += warm_iterations;
+            outcome = self.iterate(options, first);
+        }
+        let mut polished = false;
+        if outcome == Outcome::Converged && options.polish {
+            polished = self.polish(options);
+            if !polished {
+                outcome = self.iterate(options, (FAST_MU_TOL, FAST_DUAL_TOL));
+            }
         }
         if outcome == Outcome::Converged {
-            let solution = self.finish(problem);
+            let mut solution = self.finish(problem);
+            solution.polished = polished;
             self.save_warm(problem);
             return Ok(solution);
         }
@@ -576,6 +616,9 @@ impl FastSolver {
             &mut self.ddx,
             &mut self.aty,
             &mut self.atdy,
+            &mut self.x_ipm,
+            &mut self.zl_ipm,
+            &mut self.zu_ipm,
         ] {
             fit(v, nb);
         }
@@ -587,9 +630,12 @@ impl FastSolver {
             &mut self.e2,
             &mut self.ddy,
             &mut self.adx,
+            &mut self.y_ipm,
         ] {
             fit(v, mr);
         }
+        fit(&mut self.pin, nb);
+        fit(&mut self.released, nb);
         same
     }
 
@@ -761,7 +807,7 @@ impl FastSolver {
     }
 
     /// The Mehrotra predictor–corrector iteration (module docs) from the current point.
-    fn iterate(&mut self, options: &SolveOptions) -> Outcome {
+    fn iterate(&mut self, options: &SolveOptions, (mu_tol, dual_tol): (f64, f64)) -> Outcome {
         let nb = self.x.len();
         let tol = options.tol;
         let max_iter = options.max_iter.min(FAST_MAX_ITER);
@@ -773,13 +819,13 @@ impl FastSolver {
             .iter()
             .fold(0.0f64, |a, v| a.max(v.abs()));
         let mut stalled = 0;
-        self.last_iterations = 0;
         for iter in 0..=max_iter {
             let r = self.residuals(nc);
             if r.rp_norm <= tol * (1.0 + b_norm)
-                && r.rd_norm <= FAST_DUAL_TOL * (1.0 + r.g_norm)
-                && r.mu <= FAST_MU_TOL
+                && r.rd_norm <= dual_tol * (1.0 + r.g_norm)
+                && r.mu <= mu_tol
             {
+                self.mu_final = r.mu;
                 return Outcome::Converged;
             }
             if iter == max_iter {
@@ -1014,6 +1060,168 @@ impl FastSolver {
         phi
     }
 
+    /// Active-set Newton refinement of the converged point (as `polish.rs` does for Clarabel;
+    /// OSQP's polishing, Stellato et al. 2020, §5): the unknowns with an objective term are
+    /// pinned at a bound or free with their exact curvature (no barrier); those without one
+    /// (stability coefficients, scapulothoracic contacts, whose optimum is not unique) keep the
+    /// final barrier. Newton's method on `∇φ − Āᵀy = 0`, `Ā x = b̄` then: a free unknown that
+    /// crosses a bound is pinned there; a cubic one that Newton only halves on its way to 0
+    /// (x − 3x²/6x = x/2: an optimum on the bound with a zero multiplier) is snapped onto it;
+    /// a pinned one whose multiplier has the wrong sign is released. The refined point is kept
+    /// when it meets the rows as well and does not raise the objective; otherwise the
+    /// interior-point answer stays. Returns whether the refined point was kept.
+    fn polish(&mut self, options: &SolveOptions) -> bool {
+        let nb = self.x.len();
+        let p = self.power;
+        self.x_ipm.copy_from_slice(&self.x);
+        self.zl_ipm.copy_from_slice(&self.zl);
+        self.zu_ipm.copy_from_slice(&self.zu);
+        self.y_ipm.copy_from_slice(&self.y);
+        let objective = |x: &[f64], coef: &[f64]| -> f64 {
+            x.iter().zip(coef).map(|(&x, &c)| term(c, x, p).0).sum()
+        };
+        let obj0 = objective(&self.x, &self.coef);
+        let nc = 1.0;
+        let rp0 = self.residuals(nc).rp_norm;
+        // Start: unknowns nearer their bound than their multiplier is to zero are pinned.
+        for c in 0..nb {
+            self.released[c] = false;
+            self.pin[c] = 0;
+            if self.lo[c].is_finite() && self.x[c] - self.lo[c] < self.zl[c] {
+                self.pin[c] = -1;
+                self.x[c] = self.lo[c];
+            } else if self.hi[c].is_finite() && self.hi[c] - self.x[c] < self.zu[c] {
+                self.pin[c] = 1;
+                self.x[c] = self.hi[c];
+            }
+        }
+        let mut converged = false;
+        'rounds: for _round in 0..12 {
+            converged = false;
+            let mut last_step = f64::INFINITY;
+            for _newton in 0..30 {
+                self.residuals(nc);
+                for c in 0..nb {
+                    let (d, rd) = if self.pin[c] != 0 {
+                        (f64::INFINITY, 0.0)
+                    } else if self.coef[c] != 0.0 {
+                        (self.hess[c], self.grad[c] - self.aty[c])
+                    } else {
+                        // No curvature: a proximal term keeps the step defined.
+                        (POLISH_PROXIMAL, -self.aty[c])
+                    };
+                    self.d[c] = d;
+                    self.dreg[c] = d + REGULARISATION;
+                    self.rd[c] = rd;
+                    self.rcl[c] = 0.0;
+                    self.rcu[c] = 0.0;
+                }
+                if !self.factor_schur() {
+                    break 'rounds;
+                }
+                self.direction(true);
+                // Full Newton steps; an unknown that reaches a bound is pinned there.
+                let alpha = 1.0;
+                let mut biggest = 0.0f64;
+                let mut changed = false;
+                for c in 0..nb {
+                    if self.pin[c] != 0 {
+                        continue;
+                    }
+                    let before = self.x[c];
+                    let after = before + self.dx[c];
+                    biggest = biggest.max(self.dx[c].abs());
+                    self.x[c] = after;
+                    let (l, u) = (self.lo[c], self.hi[c]);
+                    if after <= l {
+                        self.x[c] = l;
+                        self.pin[c] = -1;
+                        changed = true;
+                    } else if after >= u {
+                        self.x[c] = u;
+                        self.pin[c] = 1;
+                        changed = true;
+                    } else if p == 3
+                        && self.coef[c] != 0.0
+                        && l == 0.0
+                        && !self.released[c]
+                        && after < POLISH_SNAP
+                        && after <= 0.6 * before
+                    {
+                        self.x[c] = 0.0;
+                        self.pin[c] = -1;
+                        changed = true;
+                    }
+                }
+                for (y, dy) in self.y.iter_mut().zip(&self.dy) {
+                    *y += alpha * dy;
+                }
+                if !biggest.is_finite() {
+                    break 'rounds;
+                }
+                if !changed && (biggest < 1e-14 || (biggest < 1e-10 && biggest >= last_step)) {
+                    converged = true;
+                    break;
+                }
+                last_step = if changed { f64::INFINITY } else { biggest };
+            }
+            if !converged {
+                break;
+            }
+            // Multipliers of the pinned unknowns: z = g − Āᵀy must be ≥ 0 at a lower bound and
+            // ≤ 0 at an upper bound; release the worst offender.
+            self.residuals(nc);
+            let scale = self.grad.iter().fold(1e-300f64, |a, g| a.max(g.abs()));
+            let mut worst: Option<(usize, f64)> = None;
+            for c in 0..nb {
+                let z = self.grad[c] - self.aty[c];
+                let wrong = match self.pin[c] {
+                    -1 => -z,
+                    1 => z,
+                    _ => 0.0,
+                };
+                if wrong > 1e-9 * scale && worst.is_none_or(|(_, w)| wrong > w) {
+                    worst = Some((c, wrong));
+                }
+            }
+            match worst {
+                Some((c, _)) => {
+                    self.pin[c] = 0;
+                    self.released[c] = true;
+                    converged = false;
+                }
+                None => break,
+            }
+        }
+        let r = self.residuals(nc);
+        let b_norm = self.bt[self.rank..]
+            .iter()
+            .fold(0.0f64, |a, v| a.max(v.abs()));
+        let obj = objective(&self.x, &self.coef);
+        let keep = converged
+            && r.rp_norm <= rp0.max(options.tol * (1.0 + b_norm))
+            && obj <= obj0 + 1e-9 * obj0.abs().max(f64::MIN_POSITIVE);
+        if keep {
+            // Multipliers for the next warm start.
+            for c in 0..nb {
+                let z = self.grad[c] - self.aty[c];
+                let (zl, zu) = match self.pin[c] {
+                    -1 => (z.max(0.0), 0.0),
+                    1 => (0.0, (-z).max(0.0)),
+                    _ => (0.0, 0.0),
+                };
+                self.zl[c] = zl;
+                self.zu[c] = zu;
+            }
+        } else {
+            self.x.copy_from_slice(&self.x_ipm);
+            self.zl.copy_from_slice(&self.zl_ipm);
+            self.zu.copy_from_slice(&self.zu_ipm);
+            self.y.copy_from_slice(&self.y_ipm);
+        }
+        keep
+    }
+
     /// Forms and factorises `Ā D⁻¹ Āᵀ` in `schur`, with a small diagonal regularisation when a
     /// pivot fails (rows that are nearly dependent on the inactive unknowns).
     fn factor_schur(&mut self) -> bool {
@@ -1068,11 +1276,12 @@ impl FastSolver {
         let r0 = self.rank;
         let mut scale = 0.0f64;
         for c in 0..nb {
+            // (Zero targets, as in polishing, add nothing, also at a bound.)
             let mut r = -self.rd[c];
-            if self.lo[c].is_finite() {
+            if self.rcl[c] != 0.0 {
                 r += self.rcl[c] / (self.x[c] - self.lo[c]);
             }
-            if self.hi[c].is_finite() {
+            if self.rcu[c] != 0.0 {
                 r -= self.rcu[c] / (self.hi[c] - self.x[c]);
             }
             self.rx[c] = r;
@@ -1100,7 +1309,12 @@ impl FastSolver {
                     let col = &self.ab[c * m + r0..c * m + m];
                     let aty: f64 = col.iter().zip(&self.dy).map(|(a, y)| a * y).sum();
                     self.atdy[c] = aty;
-                    let e = self.rx[c] - (self.d[c] * self.dx[c] - aty);
+                    // Pinned unknowns (D = ∞, polishing) do not move: no residual.
+                    let e = if self.d[c].is_finite() {
+                        self.rx[c] - (self.d[c] * self.dx[c] - aty)
+                    } else {
+                        0.0
+                    };
                     self.e1[c] = e;
                     err = err.max(e.abs());
                     let xc = self.dx[c];
@@ -1239,5 +1453,237 @@ impl FastSolver {
         }
         self.tmp_m = t;
         self.warm = true;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::{DMatrix, DVector};
+
+    use super::*;
+    use crate::solve::check_kkt;
+
+    fn rel(a: f64, b: f64) -> f64 {
+        (a - b).abs() / a.abs().max(b.abs()).max(1e-300)
+    }
+
+    /// Two muscles (PCSA a_i [cm²], moment arms r_i [m]) balance τ:
+    /// min Σ (f_i / a_i)³ s.t. Σ r_i f_i = τ has f_i = k a_i^{3/2} r_i^{1/2},
+    /// k = τ / Σ (a_j r_j)^{3/2}, Θ = τ³ / (Σ (a_j r_j)^{3/2})² (tests/solve.rs derives it).
+    #[test]
+    fn two_muscle_cubic_matches_closed_form() {
+        for &(a1, a2, r1, r2, tau) in &[
+            (4.0, 9.0, 0.02, 0.05, 10.0),
+            (1.0, 25.0, 0.04, 0.01, 3.0),
+            (2.5, 18.0, 0.015, 0.045, 0.5),
+        ] {
+            let p = ForceProblem {
+                a: DMatrix::from_row_slice(1, 2, &[r1, r2]),
+                b: DVector::from_vec(vec![tau]),
+                lower: vec![0.0, 0.0],
+                upper: vec![88.0 * a1, 88.0 * a2],
+                objective: Objective::CubicStress {
+                    weights: vec![(0, 1.0 / a1), (1, 1.0 / a2)],
+                },
+            };
+            let sum: f64 = [(a1, r1), (a2, r2)]
+                .iter()
+                .map(|(a, r)| (a * r as &f64).powf(1.5))
+                .sum();
+            let k = tau / sum;
+            let s = FastSolver::new()
+                .solve(&p, &SolveOptions::fast())
+                .expect("valid");
+            assert_eq!(
+                (s.status, s.solver),
+                (SolveStatus::Solved, SolverKind::Fast)
+            );
+            assert!(
+                rel(s.x[0], k * a1.powf(1.5) * r1.sqrt()) < 1e-9,
+                "{:?}",
+                s.x
+            );
+            assert!(
+                rel(s.x[1], k * a2.powf(1.5) * r2.sqrt()) < 1e-9,
+                "{:?}",
+                s.x
+            );
+            assert!(rel(s.objective, tau.powi(3) / (sum * sum)) < 1e-9);
+        }
+    }
+
+    /// min Σ (f_i / a_i)² s.t. Σ r_i f_i = τ: f_i = τ a_i² r_i / Σ a_j² r_j² (Lagrange), plus a
+    /// free unpenalised unknown that only one other row constrains (eliminated by the QR).
+    #[test]
+    fn squared_stress_with_a_free_unknown_matches_closed_form() {
+        let (a1, a2, r1, r2, tau) = (4.0, 9.0, 0.02, 0.05, 10.0);
+        // Row 0: r1 f1 + r2 f2 = τ; row 1: f1 + g = 100 (g free).
+        let p = ForceProblem {
+            a: DMatrix::from_row_slice(2, 3, &[r1, r2, 0.0, 1.0, 0.0, 1.0]),
+            b: DVector::from_vec(vec![tau, 100.0]),
+            lower: vec![0.0, 0.0, f64::NEG_INFINITY],
+            upper: vec![f64::INFINITY, f64::INFINITY, f64::INFINITY],
+            objective: Objective::SquaredStress {
+                weights: vec![(0, 1.0 / a1), (1, 1.0 / a2)],
+            },
+        };
+        let den = a1 * a1 * r1 * r1 + a2 * a2 * r2 * r2;
+        let f1 = tau * a1 * a1 * r1 / den;
+        let f2 = tau * a2 * a2 * r2 / den;
+        let s = FastSolver::new()
+            .solve(&p, &SolveOptions::fast())
+            .expect("valid");
+        assert_eq!(s.status, SolveStatus::Solved);
+        assert!(
+            rel(s.x[0], f1) < 1e-9 && rel(s.x[1], f2) < 1e-9,
+            "{:?}",
+            s.x
+        );
+        assert!(rel(s.x[2], 100.0 - f1) < 1e-9, "{:?}", s.x);
+        assert!(s.relative_residual < 1e-12);
+    }
+
+    /// An upper bound that binds: f1 ≤ 10 N leaves the rest to f2 (f2 = (τ − r1·10) / r2), and
+    /// a fixed unknown (lower = upper = 5) enters only through the right-hand side.
+    #[test]
+    fn binding_bound_and_fixed_unknown() {
+        let p = ForceProblem {
+            a: DMatrix::from_row_slice(1, 3, &[0.05, 0.02, 0.01]),
+            b: DVector::from_vec(vec![2.0]),
+            lower: vec![0.0, 0.0, 5.0],
+            upper: vec![10.0, 1000.0, 5.0],
+            objective: Objective::SquaredForce {
+                indices: vec![0, 1],
+            },
+        };
+        // Unconstrained in f1: f_i ∝ r_i gives f1 = 0.05 · 1.95 / 0.0029 ≈ 33.6 > 10.
+        let s = FastSolver::new()
+            .solve(&p, &SolveOptions::fast())
+            .expect("valid");
+        assert_eq!(s.status, SolveStatus::Solved);
+        assert!((s.x[0] - 10.0).abs() < 1e-8, "{:?}", s.x);
+        assert!(rel(s.x[1], (2.0 - 0.05 - 0.5) / 0.02) < 1e-9, "{:?}", s.x);
+        assert_eq!(s.x[2], 5.0);
+        assert!(check_kkt(&p, &s, 1e-8).expect("valid").passed);
+    }
+
+    /// f1 + f2 = 1000 N with both capped at 100 N cannot be met: infeasible, row 0 named, with
+    /// the Clarabel path's diagnosis.
+    #[test]
+    fn infeasible_problem_is_detected_and_its_row_named() {
+        let p = ForceProblem {
+            a: DMatrix::from_row_slice(2, 2, &[1.0, 1.0, 0.01, -0.02]),
+            b: DVector::from_vec(vec![1000.0, 0.0]),
+            lower: vec![0.0, 0.0],
+            upper: vec![100.0, 100.0],
+            objective: Objective::CubicStress {
+                weights: vec![(0, 0.2), (1, 0.1)],
+            },
+        };
+        let s = FastSolver::new()
+            .solve(&p, &SolveOptions::fast())
+            .expect("valid");
+        assert_eq!(s.status, SolveStatus::Infeasible);
+        let inf = s.infeasibility.expect("rows named");
+        assert!(inf.rows.iter().any(|(r, _)| *r == 0), "{inf:?}");
+        let c = crate::solve::solve(&p).expect("valid");
+        assert_eq!(c.status, SolveStatus::Infeasible);
+        assert_eq!(c.infeasibility.map(|i| i.rows), Some(inf.rows));
+    }
+
+    /// A sequence of slowly changing problems: warm-started solves give the cold answers, and
+    /// the warm start saves iterations.
+    #[test]
+    fn warm_start_gives_the_cold_answer() {
+        let problem = |t: f64| ForceProblem {
+            a: DMatrix::from_row_slice(
+                2,
+                4,
+                &[
+                    0.02 + 0.01 * t,
+                    0.04,
+                    -0.01,
+                    0.03,
+                    1.0,
+                    -0.5 + 0.2 * t,
+                    0.3,
+                    0.8,
+                ],
+            ),
+            b: DVector::from_vec(vec![5.0 + t, 40.0 - 10.0 * t]),
+            lower: vec![0.0; 4],
+            upper: vec![500.0, 800.0, f64::INFINITY, 300.0],
+            objective: Objective::CubicStress {
+                weights: vec![(0, 0.25), (1, 0.1), (2, 0.5), (3, 1.0 / 6.0)],
+            },
+        };
+        let opts = SolveOptions::fast();
+        let mut warm = FastSolver::new();
+        let (mut warm_its, mut cold_its) = (0, 0);
+        for k in 0..20 {
+            let p = problem(0.05 * k as f64);
+            let w = warm.solve(&p, &opts).expect("valid");
+            assert_eq!(warm.last_started_warm(), k > 0);
+            let mut cold_solver = FastSolver::new();
+            let c = cold_solver.solve(&p, &opts).expect("valid");
+            assert!(!cold_solver.last_started_warm());
+            assert_eq!(
+                (w.status, c.status),
+                (SolveStatus::Solved, SolveStatus::Solved)
+            );
+            assert!(rel(w.objective, c.objective) < 1e-10, "step {k}");
+            for j in 0..4 {
+                assert!((w.x[j] - c.x[j]).abs() < 1e-7, "step {k} unknown {j}");
+            }
+            if k > 0 {
+                warm_its += w.iterations;
+                cold_its += c.iterations;
+            }
+        }
+        assert!(warm_its < cold_its, "warm {warm_its} vs cold {cold_its}");
+    }
+
+    /// A new structure (an unknown becomes fixed) is not warm-started from the old one.
+    #[test]
+    fn a_changed_structure_starts_cold() {
+        let mut p = ForceProblem {
+            a: DMatrix::from_row_slice(1, 2, &[0.02, 0.03]),
+            b: DVector::from_vec(vec![1.0]),
+            lower: vec![0.0, 0.0],
+            upper: vec![100.0, 100.0],
+            objective: Objective::CubicStress {
+                weights: vec![(0, 0.5), (1, 0.5)],
+            },
+        };
+        let mut solver = FastSolver::new();
+        solver.solve(&p, &SolveOptions::fast()).expect("valid");
+        p.upper[1] = 0.0;
+        let s = solver.solve(&p, &SolveOptions::fast()).expect("valid");
+        assert!(!solver.last_started_warm());
+        assert_eq!(s.status, SolveStatus::Solved);
+        assert!((s.x[0] - 50.0).abs() < 1e-9 && s.x[1] == 0.0, "{:?}", s.x);
+    }
+
+    /// No rows: each unknown sits at its cheapest feasible value.
+    #[test]
+    fn no_rows() {
+        let p = ForceProblem {
+            a: DMatrix::zeros(0, 2),
+            b: DVector::zeros(0),
+            lower: vec![0.0, 3.0],
+            upper: vec![10.0, 10.0],
+            objective: Objective::CubicStress {
+                weights: vec![(0, 1.0), (1, 1.0)],
+            },
+        };
+        let s = FastSolver::new()
+            .solve(&p, &SolveOptions::fast())
+            .expect("valid");
+        assert_eq!(s.status, SolveStatus::Solved);
+        assert!(
+            s.x[0].abs() < 1e-6 && (s.x[1] - 3.0).abs() < 1e-9,
+            "{:?}",
+            s.x
+        );
     }
 }

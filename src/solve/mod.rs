@@ -42,7 +42,9 @@ mod polish;
 mod problem;
 mod reference;
 
-pub use conic::{solve, solve_with, Solution, SolveOptions, SolveStatus, SolverKind};
+pub use conic::{
+    solve, solve_with, Solution, SolveOptions, SolveStatus, SolverKind, MAX_SOLVED_RESIDUAL,
+};
 pub use diagnose::Infeasibility;
 pub use fast::{FastSolver, FAST_DUAL_TOL, FAST_MAX_ITER, FAST_MU_TOL, WARM_MU, WARM_SLACK};
 pub use kkt::{check_kkt, check_kkt_at, KktReport, ACTIVE_REL, BOUND_TOL};

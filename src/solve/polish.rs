@@ -118,6 +118,42 @@ pub(crate) fn polish(
     None
 }
 
+/// Solves the KKT system `[H aᵀ; a 0] s = rhs` when it is singular, which it is by
+/// construction whenever a free unknown has no curvature (joint contact components, stability
+/// coefficients inside the optimal face): their values along the null space are not
+/// determined. The quasi-definite regularisation `K + diag(δ I, −δ I)` (δ = 1e-10, scaled
+/// units) is nonsingular for `H ≥ 0`; iterative refinement against `K` then removes its effect
+/// on every determined component (Saunders 1996, "Cholesky-based methods for sparse least
+/// squares: the benefits of regularization"; the approach of OSQP and Clarabel). An LU of the
+/// regularised matrix costs a small fraction of the SVD that solved this before, with the same
+/// step in the determined components; an SVD least-squares solve remains the last resort.
+fn singular_kkt_solve(kkt: &DMatrix<f64>, rhs: &DVector<f64>, nf: usize) -> Option<DVector<f64>> {
+    const DELTA: f64 = 1e-10;
+    let mut reg = kkt.clone();
+    for i in 0..reg.nrows() {
+        reg[(i, i)] += if i < nf { DELTA } else { -DELTA };
+    }
+    let lu = reg.lu();
+    let scale = rhs.amax().max(f64::MIN_POSITIVE);
+    if let Some(mut s) = lu.solve(rhs) {
+        for _ in 0..4 {
+            let r = rhs - kkt * &s;
+            if !r.iter().all(|v| v.is_finite()) {
+                break;
+            }
+            if r.amax() <= 1e-13 * scale {
+                return Some(s);
+            }
+            s += lu.solve(&r)?;
+        }
+        let r = rhs - kkt * &s;
+        if s.iter().all(|v| v.is_finite()) && r.amax() <= 1e-11 * scale {
+            return Some(s);
+        }
+    }
+    kkt.clone().svd(true, true).solve(rhs, 1e-14).ok()
+}
+
 /// What [`newton`] found.
 enum Newton {
     /// The equality-constrained minimiser for this active set.
@@ -175,7 +211,7 @@ fn newton(
         }
         let step = match kkt.clone().lu().solve(&rhs) {
             Some(s) if s.iter().all(|v| v.is_finite()) => s,
-            _ => kkt.clone().svd(true, true).solve(&rhs, 1e-14).ok()?,
+            _ => singular_kkt_solve(&kkt, &rhs, nf)?,
         };
         let mut biggest = 0.0f64;
         let mut snap = Vec::new();
