@@ -1,6 +1,16 @@
-//! Benchmarks of the muscle force stage on real frames (issue "Numeric core III"):
-//! one clarabel solve of a hold frame; one whole pipeline frame (geometry, assembly, solve);
-//! a 175-frame re-solve after a ϑ change on one core.
+//! Benchmarks of the muscle force stage on real frames (issues "Numeric core III" and 8, "Live
+//! speed"), all on one core, for the default trial (mean male, forward reach: azimuth 0°,
+//! elevation 35°, 85 % of reach, 25 % load):
+//! - one hold frame solved by Clarabel and by the fast solver (cold, and warm from the previous
+//!   frame);
+//! - one whole frame in time order: geometry (rhythm, wrapping, moment arms), the geometric part
+//!   of the equilibrium system, assembly and the warm-started fast solve (goal ≤ 0.5 ms);
+//! - the whole trial from scratch (reach synthesis, geometry, inverse dynamics, systems, 175
+//!   solves, summaries), to divide by 175 frames;
+//! - the 175-frame re-solve after a ϑ change (goal ≤ 50 ms), through `Pipeline::frames` (what a
+//!   live view needs) and through `Pipeline::evaluate` (which also copies the cached stages into
+//!   an `Evaluation`), with both solvers.
+//!
 //! Run: `cargo bench --no-default-features --bench pipeline`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -9,56 +19,138 @@ use std::hint::black_box;
 use shoulderlab::model::subject::Subject;
 use shoulderlab::motion::reach::Target;
 use shoulderlab::pipeline::{Load, Pipeline, Trial};
-use shoulderlab::solve::equilibrium::{assemble, ExternalLoads};
-use shoulderlab::solve::solve;
+use shoulderlab::solve::equilibrium::{
+    assemble_from, empty_problem, geometry_system, ExternalLoads,
+};
+use shoulderlab::solve::{solve, FastSolver, SolveOptions, SolverKind};
 
-fn bench(c: &mut Criterion) {
+fn default_trial() -> Trial {
     let target = Target {
         azimuth_deg: 0.0,
         elevation_deg: 35.0,
         distance_pct: 85.0,
     };
-    let mut p = Pipeline::new(Trial::reach(
-        Subject::male_mean(),
-        target,
-        Load::PercentOfStrength(25.0),
-    ))
-    .expect("pipeline");
+    Trial::reach(Subject::male_mean(), target, Load::PercentOfStrength(25.0))
+}
+
+fn bench(c: &mut Criterion) {
+    let mut p = Pipeline::new(default_trial()).expect("pipeline");
+    p.parallel = false;
     let eval = p.evaluate().expect("evaluates");
+    let n = eval.frames.len();
     let i = 100; // mid-hold
-    let l = &eval.dynamics.dynamic_loads[i];
-    let ext = ExternalLoads {
-        shoulder_force: l.shoulder.force_lab,
-        shoulder_moment: l.shoulder.moment_lab,
-        elbow_flexion_torque: l.elbow_flexion_torque_nm,
-    };
-    let params = p.trial().params.clone();
-    let problem = assemble(p.model(), &eval.geometry[i], &ext, &params);
+    let problem = p.system(i).expect("system").expect("frame");
+    let previous = p.system(i - 1).expect("system").expect("frame");
+    let fast = SolveOptions::fast();
+
     let mut g = c.benchmark_group("muscle_forces");
     g.sample_size(20);
     g.bench_function("clarabel_solve_hold_frame", |b| {
         b.iter(|| solve(black_box(&problem)))
     });
-    let posture = eval.postures[i];
-    g.bench_function("pipeline_frame_geometry_assembly_solve", |b| {
+    g.bench_function("fast_solve_hold_frame_cold", |b| {
+        let mut solver = FastSolver::new();
         b.iter(|| {
-            let f = p.model().frame(black_box(&posture));
-            let prob = assemble(p.model(), &f, &ext, &params);
+            solver.reset();
+            solver.solve(black_box(&problem), &fast)
+        })
+    });
+    g.bench_function("fast_solve_hold_frame_warm", |b| {
+        let mut solver = FastSolver::new();
+        b.iter(|| {
+            // Warm from the previous frame's solution, as in the pipeline.
+            solver.reset();
+            let _ = solver.solve(&previous, &fast);
+            solver.solve(black_box(&problem), &fast)
+        })
+    });
+
+    // One frame after another, in time order: what the pipeline does per frame once the motion
+    // is known (the warm start comes from the frame before).
+    let params = p.trial().params.clone();
+    let loads: Vec<ExternalLoads> = eval
+        .dynamics
+        .dynamic_loads
+        .iter()
+        .map(|l| ExternalLoads {
+            shoulder_force: l.shoulder.force_lab,
+            shoulder_moment: l.shoulder.moment_lab,
+            elbow_flexion_torque: l.elbow_flexion_torque_nm,
+        })
+        .collect();
+    let postures = eval.postures.clone();
+    g.bench_function("frame_geometry_system_assembly_fast_solve", |b| {
+        let mut solver = FastSolver::new();
+        let mut prob = empty_problem();
+        let mut k = 0;
+        b.iter(|| {
+            k = (k + 1) % n;
+            if k == 0 {
+                solver.reset();
+            }
+            let model = p.model();
+            let frame = model.frame(black_box(&postures[k]));
+            let system = geometry_system(model, &frame);
+            assemble_from(model, &system, &loads[k], &params, &mut prob);
+            solver.solve(&prob, &fast)
+        })
+    });
+    g.bench_function("frame_geometry_assembly_clarabel_solve", |b| {
+        let mut prob = empty_problem();
+        let mut k = 0;
+        b.iter(|| {
+            k = (k + 1) % n;
+            let model = p.model();
+            let frame = model.frame(black_box(&postures[k]));
+            let system = geometry_system(model, &frame);
+            assemble_from(model, &system, &loads[k], &params, &mut prob);
             solve(&prob)
         })
     });
-    p.parallel = false;
-    let mut theta = 1.0;
     g.sample_size(10);
-    g.bench_function("resolve_175_frames_after_theta_change_one_core", |b| {
+    g.bench_function("trial_175_frames_from_scratch_one_core", |b| {
         b.iter(|| {
-            theta = if theta == 1.0 { 0.7 } else { 1.0 };
-            let mut params = p.trial().params.clone();
-            params.stability_multiplier = theta;
-            p.set_params(params).expect("valid");
-            p.evaluate().expect("evaluates").summary.max_residual
+            let mut q = Pipeline::new(default_trial()).expect("pipeline");
+            q.parallel = false;
+            q.evaluate().expect("evaluates").summary.max_residual
         })
     });
+    for (name, solver) in [
+        ("fast", SolverKind::Fast),
+        ("clarabel", SolverKind::Clarabel),
+    ] {
+        let mut q = Pipeline::new(default_trial()).expect("pipeline");
+        q.parallel = false;
+        q.solve_options.solver = solver;
+        q.evaluate().expect("evaluates");
+        let mut theta = 1.0;
+        let mut flip = move |q: &mut Pipeline| {
+            theta = if theta == 1.0 { 0.7 } else { 1.0 };
+            let mut params = q.trial().params.clone();
+            params.stability_multiplier = theta;
+            q.set_params(params).expect("valid");
+        };
+        g.bench_function(
+            format!("resolve_175_frames_after_theta_change_one_core_{name}"),
+            |b| {
+                b.iter(|| {
+                    flip(&mut q);
+                    q.frames().expect("solves").len()
+                })
+            },
+        );
+        if solver == SolverKind::Fast {
+            g.bench_function(
+                "resolve_175_frames_after_theta_change_one_core_fast_evaluate",
+                |b| {
+                    b.iter(|| {
+                        flip(&mut q);
+                        q.evaluate().expect("evaluates").summary.max_residual
+                    })
+                },
+            );
+        }
+    }
     g.finish();
 }
 

@@ -75,7 +75,19 @@ fn main() {
     let fopts = SolveOptions::fast();
     let mut fs = FastSolver::new();
     let t = Instant::now();
-    let warm: Vec<_> = probs.iter().map(|q| fs.solve(q, &fopts).unwrap()).collect();
+    let mut psteps = 0;
+    let warm: Vec<_> = probs
+        .iter()
+        .map(|q| {
+            let s = fs.solve(q, &fopts).unwrap();
+            psteps += fs.last_polish_steps();
+            s
+        })
+        .collect();
+    println!(
+        "warm polish steps per frame {:.2}",
+        psteps as f64 / n as f64
+    );
     let t_w = t.elapsed().as_secs_f64();
     let t = Instant::now();
     let cold: Vec<_> = probs

@@ -135,6 +135,19 @@ struct ModelEditArgs {
     /// Solve against the static loads instead of the dynamic ones.
     #[arg(long)]
     static_loads: bool,
+    /// Muscle force solver: fast (specialised, warm-started) or clarabel (the reference).
+    #[arg(long, default_value = "fast")]
+    solver: String,
+}
+
+/// `--solver` as a [`shoulderlab::solve::SolverKind`].
+fn solver_kind(name: &str) -> Result<shoulderlab::solve::SolverKind> {
+    use shoulderlab::solve::SolverKind;
+    match name {
+        "fast" => Ok(SolverKind::Fast),
+        "clarabel" => Ok(SolverKind::Clarabel),
+        o => bail!("--solver {o:?}: use fast or clarabel"),
+    }
 }
 
 impl ModelEditArgs {
@@ -211,6 +224,9 @@ struct StudyArgs {
     /// Overwrite an existing output.
     #[arg(long)]
     force: bool,
+    /// Muscle force solver: fast (specialised, warm-started) or clarabel (the reference).
+    #[arg(long, default_value = "fast")]
+    solver: String,
 }
 
 #[derive(Args, Clone)]
@@ -299,6 +315,7 @@ fn run() -> Result<()> {
                     disable: Vec::new(),
                     bound_scale: 1.0,
                     static_loads: false,
+                    solver: "fast".into(),
                 },
                 out: None,
                 dump_system: None,
@@ -651,6 +668,7 @@ fn run_trial(a: &RunArgs) -> Result<()> {
         dynamic: !a.edits.static_loads,
     };
     let mut p = Pipeline::new(trial)?;
+    p.solve_options.solver = solver_kind(&a.edits.solver)?;
     let started = std::time::Instant::now();
     let eval = p.evaluate()?;
     let elapsed = started.elapsed();
@@ -789,6 +807,7 @@ fn study(a: &StudyArgs) -> Result<()> {
         .iter()
         .map(|n| subject_preset(n))
         .collect::<Result<_>>()?;
+    let solver = solver_kind(&a.solver)?;
     let targets = dissertation_targets();
     let total = subjects.len() * targets.len() * DISSERTATION_LOADS_PCT.len() * a.theta.len();
     let bar = indicatif::ProgressBar::new(total as u64);
@@ -806,6 +825,7 @@ fn study(a: &StudyArgs) -> Result<()> {
             // One pipeline per target: the loads and ϑ re-use its cached motion and geometry.
             let first = Trial::reach(subject.clone(), *target, Load::PercentOfStrength(0.0));
             let mut pipe = Pipeline::new(first)?;
+            pipe.solve_options.solver = solver;
             for &pct in &DISSERTATION_LOADS_PCT {
                 for &theta in &a.theta {
                     pipe.set_load(Load::PercentOfStrength(pct));

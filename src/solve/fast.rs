@@ -90,6 +90,13 @@ pub const POLISH_MU_TOL: f64 = 1e-10;
 /// See [`POLISH_MU_TOL`].
 pub const POLISH_DUAL_TOL: f64 = 1e-9;
 
+/// Polishing has converged when the stationarity of the free unknowns and the rows' residual
+/// (scaled units, relative to 1 + the gradient's and the right-hand side's size) are below this.
+const POLISH_STATIONARITY: f64 = 1e-13;
+
+/// Newton steps an active-set warm start may take before the interior-point method takes over.
+const POLISH_WARM_STEPS: u32 = 12;
+
 /// Polishing: the proximal weight (scaled units) on free unknowns without an objective term,
 /// whose optimum is not unique; it changes the path, not the limit.
 const POLISH_PROXIMAL: f64 = 1e-4;
@@ -213,6 +220,8 @@ pub struct FastSolver {
     warm_y: Vec<f64>,
     /// Iterations of the last solve.
     last_iterations: u32,
+    /// Polishing Newton steps of the last solve.
+    last_polish_steps: u32,
     /// Whether the last solve started warm.
     last_warm: bool,
 }
@@ -335,6 +344,11 @@ impl FastSolver {
         self.last_iterations
     }
 
+    /// Polishing (active-set Newton) steps of the last solve, warm start included.
+    pub fn last_polish_steps(&self) -> u32 {
+        self.last_polish_steps
+    }
+
     /// Whether the last solve started from the previous solution.
     pub fn last_started_warm(&self) -> bool {
         self.last_warm
@@ -352,8 +366,21 @@ impl FastSolver {
         problem.validate()?;
         let same_structure = self.setup(problem);
         self.last_warm = self.warm && same_structure;
+        self.last_iterations = 0;
+        self.last_polish_steps = 0;
+        if self.last_warm && options.polish {
+            // Active-set warm start: the previous frame's active set and solution, refined by
+            // the polishing Newton method; its answer is a KKT point or it is not taken.
+            self.warm_point(false);
+            if self.polish(options, true) {
+                let mut solution = self.finish(problem);
+                solution.polished = true;
+                self.save_warm(problem);
+                return Ok(solution);
+            }
+        }
         if self.last_warm {
-            self.warm_point();
+            self.warm_point(true);
         } else {
             self.cold_point();
         }
@@ -365,7 +392,6 @@ impl FastSolver {
         } else {
             (FAST_MU_TOL, FAST_DUAL_TOL)
         };
-        self.last_iterations = 0;
         let mut outcome = self.iterate(options, first);
         if outcome == Outcome::Failed && self.last_warm {
             // A warm start that went wrong must not decide the frame: retry cold.
@@ -374,7 +400,7 @@ impl FastSolver {
         }
         let mut polished = false;
         if outcome == Outcome::Converged && options.polish {
-            polished = self.polish(options);
+            polished = self.polish(options, false);
             if !polished {
                 outcome = self.iterate(options, (FAST_MU_TOL, FAST_DUAL_TOL));
             }
@@ -767,31 +793,30 @@ impl FastSolver {
     }
 
     /// Warm start from the saved solution (module docs).
-    fn warm_point(&mut self) {
+    fn warm_point(&mut self, interior: bool) {
         let fs = self.fs;
         // z̃ = z · fs / obj_scale (the scaled objective's gradient is fs / obj_scale · ∇f).
         let zscale = fs / self.obj_scale;
         for (c, &j) in self.b_idx.iter().enumerate() {
             let (l, u) = (self.lo[c], self.hi[c]);
             let mut x = self.warm_x[j] / fs;
-            let gap = WARM_SLACK.min(0.25 * (u - l));
-            if l.is_finite() {
-                x = x.max(l + gap);
-            }
-            if u.is_finite() {
-                x = x.min(u - gap);
+            let (mut zl, mut zu) = (self.warm_zl[j] * zscale, self.warm_zu[j] * zscale);
+            if interior {
+                let gap = WARM_SLACK.min(0.25 * (u - l));
+                if l.is_finite() {
+                    x = x.max(l + gap);
+                    zl = zl.max(WARM_MU / (x - l));
+                }
+                if u.is_finite() {
+                    x = x.min(u - gap);
+                    zu = zu.max(WARM_MU / (u - x));
+                }
+            } else {
+                x = x.clamp(l, u);
             }
             self.x[c] = x;
-            self.zl[c] = if l.is_finite() {
-                (self.warm_zl[j] * zscale).max(WARM_MU / (x - l))
-            } else {
-                0.0
-            };
-            self.zu[c] = if u.is_finite() {
-                (self.warm_zu[j] * zscale).max(WARM_MU / (u - x))
-            } else {
-                0.0
-            };
+            self.zl[c] = if l.is_finite() { zl } else { 0.0 };
+            self.zu[c] = if u.is_finite() { zu } else { 0.0 };
         }
         // y: unscaled y_k = row_scale_k · y̆_k · obj_scale / fs, then ȳ = (Qᵀ y̆)[rank..].
         let m = self.m;
@@ -1070,7 +1095,7 @@ impl FastSolver {
     /// a pinned one whose multiplier has the wrong sign is released. The refined point is kept
     /// when it meets the rows as well and does not raise the objective; otherwise the
     /// interior-point answer stays. Returns whether the refined point was kept.
-    fn polish(&mut self, options: &SolveOptions) -> bool {
+    fn polish(&mut self, options: &SolveOptions, from_warm: bool) -> bool {
         let nb = self.x.len();
         let p = self.power;
         self.x_ipm.copy_from_slice(&self.x);
@@ -1081,26 +1106,35 @@ impl FastSolver {
             x.iter().zip(coef).map(|(&x, &c)| term(c, x, p).0).sum()
         };
         let obj0 = objective(&self.x, &self.coef);
+        let b_norm = self.bt[self.rank..]
+            .iter()
+            .fold(0.0f64, |a, v| a.max(v.abs()));
         let nc = 1.0;
         let rp0 = self.residuals(nc).rp_norm;
         // Start: unknowns nearer their bound than their multiplier is to zero are pinned.
         for c in 0..nb {
             self.released[c] = false;
             self.pin[c] = 0;
-            if self.lo[c].is_finite() && self.x[c] - self.lo[c] < self.zl[c] {
+            if self.lo[c].is_finite() && self.x[c] - self.lo[c] <= self.zl[c] {
                 self.pin[c] = -1;
                 self.x[c] = self.lo[c];
-            } else if self.hi[c].is_finite() && self.hi[c] - self.x[c] < self.zu[c] {
+            } else if self.hi[c].is_finite() && self.hi[c] - self.x[c] <= self.zu[c] {
                 self.pin[c] = 1;
                 self.x[c] = self.hi[c];
             }
         }
         let mut converged = false;
+        // From a warm start the active set may be far off; then the interior-point method is
+        // the better tool, so the budget is small.
+        let mut budget = if from_warm { POLISH_WARM_STEPS } else { 120 };
         'rounds: for _round in 0..12 {
             converged = false;
-            let mut last_step = f64::INFINITY;
+            let mut changed = true;
             for _newton in 0..30 {
-                self.residuals(nc);
+                // Stationarity on the free unknowns and the rows: converged once they are at
+                // rounding level with an unchanged active set.
+                let r = self.residuals(nc);
+                let mut stationarity = 0.0f64;
                 for c in 0..nb {
                     let (d, rd) = if self.pin[c] != 0 {
                         (f64::INFINITY, 0.0)
@@ -1110,12 +1144,25 @@ impl FastSolver {
                         // No curvature: a proximal term keeps the step defined.
                         (POLISH_PROXIMAL, -self.aty[c])
                     };
+                    stationarity = stationarity.max(rd.abs());
                     self.d[c] = d;
                     self.dreg[c] = d + REGULARISATION;
                     self.rd[c] = rd;
                     self.rcl[c] = 0.0;
                     self.rcu[c] = 0.0;
                 }
+                if !changed
+                    && stationarity <= POLISH_STATIONARITY * (1.0 + r.g_norm)
+                    && r.rp_norm <= POLISH_STATIONARITY * (1.0 + b_norm)
+                {
+                    converged = true;
+                    break;
+                }
+                if budget == 0 {
+                    break 'rounds;
+                }
+                budget -= 1;
+                self.last_polish_steps += 1;
                 if !self.factor_schur() {
                     break 'rounds;
                 }
@@ -1123,7 +1170,7 @@ impl FastSolver {
                 // Full Newton steps; an unknown that reaches a bound is pinned there.
                 let alpha = 1.0;
                 let mut biggest = 0.0f64;
-                let mut changed = false;
+                changed = false;
                 for c in 0..nb {
                     if self.pin[c] != 0 {
                         continue;
@@ -1159,11 +1206,6 @@ impl FastSolver {
                 if !biggest.is_finite() {
                     break 'rounds;
                 }
-                if !changed && (biggest < 1e-14 || (biggest < 1e-10 && biggest >= last_step)) {
-                    converged = true;
-                    break;
-                }
-                last_step = if changed { f64::INFINITY } else { biggest };
             }
             if !converged {
                 break;
@@ -1194,13 +1236,24 @@ impl FastSolver {
             }
         }
         let r = self.residuals(nc);
-        let b_norm = self.bt[self.rank..]
-            .iter()
-            .fold(0.0f64, |a, v| a.max(v.abs()));
-        let obj = objective(&self.x, &self.coef);
-        let keep = converged
-            && r.rp_norm <= rp0.max(options.tol * (1.0 + b_norm))
-            && obj <= obj0 + 1e-9 * obj0.abs().max(f64::MIN_POSITIVE);
+        // The KKT conditions at the refined point: stationarity on the free unknowns (the
+        // signs on the pinned ones were checked above), the rows, the bounds (by construction).
+        let mut stationarity = 0.0f64;
+        for c in 0..nb {
+            if self.pin[c] == 0 {
+                stationarity = stationarity.max((self.grad[c] - self.aty[c]).abs());
+            }
+        }
+        let kkt = converged
+            && stationarity <= POLISH_DUAL_TOL * (1.0 + r.g_norm)
+            && r.rp_norm <= options.tol * (1.0 + b_norm);
+        let keep = if from_warm {
+            kkt
+        } else {
+            let obj = objective(&self.x, &self.coef);
+            kkt && r.rp_norm <= rp0.max(options.tol * (1.0 + b_norm))
+                && obj <= obj0 + 1e-9 * obj0.abs().max(f64::MIN_POSITIVE)
+        };
         if keep {
             // Multipliers for the next warm start.
             for c in 0..nb {
@@ -1226,7 +1279,6 @@ impl FastSolver {
     /// pivot fails (rows that are nearly dependent on the inactive unknowns).
     fn factor_schur(&mut self) -> bool {
         let mr = self.y.len();
-        let nb = self.x.len();
         if mr == 0 {
             return true;
         }
@@ -1235,17 +1287,20 @@ impl FastSolver {
         let mut reg = 0.0;
         for _attempt in 0..6 {
             self.schur.iter_mut().for_each(|v| *v = 0.0);
-            for c in 0..nb {
-                let w = 1.0 / self.dreg[c];
-                let col = &self.ab[c * m + r0..c * m + m];
-                for j in 0..mr {
+            for (col, &d) in self.ab.chunks_exact(m).zip(&self.dreg) {
+                let w = 1.0 / d;
+                if w == 0.0 {
+                    continue; // pinned (polishing)
+                }
+                let col = &col[r0..];
+                // Lower triangle, column j: S[j.., j] += w · a[j..] · a[j].
+                for (j, out) in self.schur.chunks_exact_mut(mr).enumerate() {
                     let aj = col[j] * w;
                     if aj == 0.0 {
                         continue;
                     }
-                    let out = &mut self.schur[j * mr..j * mr + mr];
-                    for i in j..mr {
-                        out[i] += col[i] * aj;
+                    for (o, a) in out[j..].iter_mut().zip(&col[j..]) {
+                        *o += a * aj;
                     }
                 }
             }
