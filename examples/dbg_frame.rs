@@ -49,6 +49,90 @@ fn main() {
             println!("{j}: {} vs {}", f.x[j], c.x[j]);
         }
     }
+    let mut ws = FastSolver::new();
+    for j in (i / 16) * 16..i {
+        let qj = p.system(j).unwrap().unwrap();
+        ws.solve(&qj, &SolveOptions::fast()).unwrap();
+    }
+    let w = ws.solve(&q, &SolveOptions::fast()).unwrap();
+    println!(
+        "fast warm {:?} {:?} obj {} polished {} its {} psteps {}",
+        w.status,
+        w.solver,
+        w.objective,
+        w.polished,
+        w.iterations,
+        ws.last_polish_steps()
+    );
+    for j in 0..52 {
+        if (w.x[j] - c.x[j]).abs() > 1e-6 {
+            println!("warm {j}: {} vs {}", w.x[j], c.x[j]);
+        }
+    }
+    let kf = check_kkt(&q, &w, 1e-6).unwrap();
+    println!(
+        "fast warm kkt stat {:e} passed {}",
+        kf.stationarity, kf.passed
+    );
+    if std::env::var("DUMP").is_ok() {
+        let mut out = String::new();
+        out.push_str(&format!(
+            "{}\n",
+            q.a.as_slice()
+                .iter()
+                .map(|v| format!("{v:e}"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        ));
+        out.push_str(&format!(
+            "{}\n",
+            q.b.iter()
+                .map(|v| format!("{v:e}"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        ));
+        out.push_str(&format!(
+            "{}\n",
+            q.lower
+                .iter()
+                .map(|v| format!("{v:e}"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        ));
+        out.push_str(&format!(
+            "{}\n",
+            q.upper
+                .iter()
+                .map(|v| format!("{v:e}"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        ));
+        if let Objective::CubicStress { weights } = &q.objective {
+            out.push_str(&format!(
+                "{}\n",
+                weights
+                    .iter()
+                    .map(|(_, w)| format!("{w:e}"))
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            ));
+        }
+        out.push_str(&format!(
+            "{}\n",
+            c.x.iter()
+                .map(|v| format!("{v:e}"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        ));
+        out.push_str(&format!(
+            "{}\n",
+            w.x.iter()
+                .map(|v| format!("{v:e}"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        ));
+        std::fs::write("/tmp/frame_dump.txt", out).unwrap();
+    }
     let k = check_kkt(&q, &c, 1e-6).unwrap();
     println!("clarabel kkt stat {:e} passed {}", k.stationarity, k.passed);
 }

@@ -794,8 +794,7 @@ fn write_run_outputs(
 
 fn study(a: &StudyArgs) -> Result<()> {
     use shoulderlab::motion::reach::{dissertation_targets, DISSERTATION_LOADS_PCT};
-    use shoulderlab::pipeline::{Load, Pipeline, Trial};
-    use shoulderlab::study::{study_header, study_row, Condition};
+    use shoulderlab::study::{dissertation_study, study_header};
     if a.grid != "dissertation" {
         bail!("--grid {:?}: only `dissertation` is available", a.grid);
     }
@@ -820,31 +819,9 @@ fn study(a: &StudyArgs) -> Result<()> {
     let mut out = study_header().join(",");
     out.push('\n');
     let started = std::time::Instant::now();
-    for subject in &subjects {
-        for target in &targets {
-            // One pipeline per target: the loads and ϑ re-use its cached motion and geometry.
-            let first = Trial::reach(subject.clone(), *target, Load::PercentOfStrength(0.0));
-            let mut pipe = Pipeline::new(first)?;
-            pipe.solve_options.solver = solver;
-            for &pct in &DISSERTATION_LOADS_PCT {
-                for &theta in &a.theta {
-                    pipe.set_load(Load::PercentOfStrength(pct));
-                    let mut params = pipe.trial().params.clone();
-                    params.stability_multiplier = theta;
-                    pipe.set_params(params)?;
-                    let eval = pipe.evaluate()?;
-                    let cond = Condition {
-                        subject: subject.name.clone(),
-                        target: *target,
-                        load_pct: pct,
-                        theta,
-                    };
-                    out.push_str(&study_row(&cond, &eval).join(","));
-                    out.push('\n');
-                    bar.inc(1);
-                }
-            }
-        }
+    for row in dissertation_study(&subjects, &a.theta, solver, &|| bar.inc(1))? {
+        out.push_str(&row.join(","));
+        out.push('\n');
     }
     bar.finish_and_clear();
     write_atomic(&a.out, out.as_bytes())?;

@@ -14,9 +14,11 @@
 use std::fmt::Write as _;
 
 use crate::model::asset::{snake_case, ELEMENT_NAMES, N_ELEMENTS};
-use crate::motion::reach::Target;
-use crate::pipeline::Evaluation;
+use crate::model::subject::Subject;
+use crate::motion::reach::{dissertation_targets, Target, DISSERTATION_LOADS_PCT};
+use crate::pipeline::{Evaluation, Load, Pipeline, PipelineError, Trial};
 use crate::solve::equilibrium::N_UNKNOWNS;
+use crate::solve::SolverKind;
 
 /// The condition columns of a study row.
 #[derive(Clone, Debug, PartialEq)]
@@ -95,6 +97,62 @@ pub fn study_row(c: &Condition, eval: &Evaluation) -> Vec<String> {
     r.extend(s.peak_nmfp.iter().map(|v| v.to_string()));
     r.extend(s.hold_nmfp.iter().map(|v| v.to_string()));
     r
+}
+
+/// The dissertation's study (MODEL.md §2.2: 26 targets × 3 loads = 78 reaches) for each subject
+/// and stability multiplier: one [`study_row`] per trial, ordered by subject, target, load, ϑ.
+///
+/// One pipeline per (subject, target) re-uses its motion, geometry and systems for the loads
+/// and ϑ values. On native targets the (subject, target) jobs run in parallel (rayon; each job's
+/// frames then run serially), which also spreads the motion synthesis over the cores; the rows
+/// do not depend on the number of threads. `on_trial` is called after each trial (progress).
+pub fn dissertation_study(
+    subjects: &[Subject],
+    thetas: &[f64],
+    solver: SolverKind,
+    on_trial: &(dyn Fn() + Sync),
+) -> Result<Vec<Vec<String>>, PipelineError> {
+    let jobs: Vec<(&Subject, Target)> = subjects
+        .iter()
+        .flat_map(|s| dissertation_targets().into_iter().map(move |t| (s, t)))
+        .collect();
+    let job = |(subject, target): &(&Subject, Target)| -> Result<Vec<Vec<String>>, PipelineError> {
+        let first = Trial::reach((*subject).clone(), *target, Load::PercentOfStrength(0.0));
+        let mut pipe = Pipeline::new(first)?;
+        pipe.solve_options.solver = solver;
+        pipe.parallel = false;
+        let mut rows = Vec::with_capacity(DISSERTATION_LOADS_PCT.len() * thetas.len());
+        for &pct in &DISSERTATION_LOADS_PCT {
+            pipe.set_load(Load::PercentOfStrength(pct));
+            for &theta in thetas {
+                let mut params = pipe.trial().params.clone();
+                params.stability_multiplier = theta;
+                pipe.set_params(params)?;
+                let eval = pipe.evaluate()?;
+                let cond = Condition {
+                    subject: subject.name.clone(),
+                    target: *target,
+                    load_pct: pct,
+                    theta,
+                };
+                rows.push(study_row(&cond, &eval));
+                on_trial();
+            }
+        }
+        Ok(rows)
+    };
+    #[cfg(not(target_arch = "wasm32"))]
+    let results: Vec<Result<Vec<Vec<String>>, PipelineError>> = {
+        use rayon::prelude::*;
+        jobs.par_iter().map(job).collect()
+    };
+    #[cfg(target_arch = "wasm32")]
+    let results: Vec<Result<Vec<Vec<String>>, PipelineError>> = jobs.iter().map(job).collect();
+    let mut rows = Vec::with_capacity(jobs.len() * DISSERTATION_LOADS_PCT.len() * thetas.len());
+    for r in results {
+        rows.extend(r?);
+    }
+    Ok(rows)
 }
 
 /// Per-frame table of one trial: time, phase, solver status, residual, external loads, every

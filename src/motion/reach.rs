@@ -229,16 +229,12 @@ pub fn solve_arm(
         if dist > d_max + 1e-12 || dist < d_min {
             return None;
         }
-        let (mut lo, mut hi) = (0.0, theta_max);
-        for _ in 0..60 {
-            let mid = 0.5 * (lo + hi);
-            if v_of(mid).norm() > dist {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        let theta = 0.5 * (lo + hi);
+        // |v(θ)|² = l_h² + |g|² + 2 l_h (g_x cos θ − g_y sin θ)
+        //        = l_h² + |g|² + 2 l_h ρ cos(θ + φ), ρ = |(g_x, g_y)|, φ = atan2(g_y, g_x),
+        // so |v(θ)| = dist in closed form (the root a bisection on [0, θ_max] converges to).
+        let rho = g.x.hypot(g.y);
+        let k = (dist * dist - l_h * l_h - g.norm_squared()) / (2.0 * l_h * rho);
+        let theta = (k.clamp(-1.0, 1.0).acos() - g.y.atan2(g.x)).clamp(0.0, theta_max);
         // 2. Humerus orientation in the lab.
         let v = v_of(theta);
         let a = v.normalize();

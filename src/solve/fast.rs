@@ -103,7 +103,13 @@ const POLISH_PROXIMAL: f64 = 1e-4;
 
 /// Polishing snaps a cubic unknown onto a zero lower bound when Newton shrinks it by 40 % or
 /// more while it is below this (scaled units).
-const POLISH_SNAP: f64 = 1e-3;
+const POLISH_SNAP: f64 = 1e-4;
+
+/// Polishing releases a pinned unknown whose multiplier has the wrong sign by more than this
+/// fraction of the largest gradient component. Tight, because a cubic term's gradient
+/// `3 c³ x²` is tiny for small forces: at 1e-9 (the Clarabel path's polish) a muscle of a
+/// few mN could stay snapped to 0.
+const POLISH_RELEASE: f64 = 1e-12;
 
 /// Iterative refinement steps per Newton direction.
 const REFINE_STEPS: usize = 2;
@@ -1222,7 +1228,7 @@ impl FastSolver {
                     1 => z,
                     _ => 0.0,
                 };
-                if wrong > 1e-9 * scale && worst.is_none_or(|(_, w)| wrong > w) {
+                if wrong > POLISH_RELEASE * scale && worst.is_none_or(|(_, w)| wrong > w) {
                     worst = Some((c, wrong));
                 }
             }
