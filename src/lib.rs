@@ -9,8 +9,9 @@
 //!     bone poses (rhythm eqs 3.1–3.2, ribcage constraint)
 //!     38 muscle paths (wrapping eqs 3.3–3.7), lengths, moment arms, body loads
 //! Motion + Subject + hand load ── dynamics::inverse_dynamics ──▶ joint loads (dynamic, static)
-//! GeometryFrame + loads ── solve::equilibrium::assemble ──▶ 22 × 60 problem ── solve::solve ──▶
-//!     muscle forces, contact forces, stability coefficients (per frame; infeasible recorded)
+//! GeometryFrame + loads ── solve::equilibrium::assemble ──▶ 22 × 60 problem ── solve::FastSolver
+//!     (or solve::solve, Clarabel) ──▶ muscle forces, contact forces, stability coefficients
+//!     (per frame, warm-started from the previous one; infeasible frames recorded)
 //! pipeline::Pipeline: Trial ──▶ Evaluation (cached stages) ── study ──▶ tables; effort eqs 7–8
 //! ```
 //!

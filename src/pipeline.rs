@@ -2,9 +2,20 @@
 //! equilibrium system → muscle forces → summaries, with stage caching so that changing ϑ or a
 //! bound re-runs only the solve, and changing the load re-runs dynamics and the solve.
 //!
-//! In: a [`Trial`] (subject, motion source, load, parameters). Out: an [`Evaluation`].
-//! Frames are solved in parallel on native targets (rayon); every frame's solve is independent
-//! and deterministic, so the results equal the serial ones bit for bit.
+//! In: a [`Trial`] (subject, motion source, load, parameters). Out: an [`Evaluation`], or just
+//! the solved frames ([`Pipeline::frames`], no copies) for a live view.
+//!
+//! Stages and caches: the motion stage (reach synthesis or a motion file, postures, geometry and
+//! each frame's [`GeometrySystem`], the part of the equilibrium system that depends on the
+//! geometry alone) re-runs only for a new subject or motion; dynamics for a new load; the solve
+//! stage for new muscle parameters (ϑ, bounds, objective), and then it only completes each
+//! frame's system ([`assemble_from`], no allocation) and solves it.
+//!
+//! Solving: by default with the warm-started fast solver ([`crate::solve::FastSolver`]). The
+//! frames are cut into chunks of [`Pipeline::warm_start_chunk`] consecutive frames, each solved
+//! in time order with the previous frame's solution as the warm start; on native targets the
+//! chunks run in parallel (rayon). The chunks do not depend on the number of threads, so the
+//! results equal the serial (and browser) ones bit for bit.
 
 use std::path::PathBuf;
 

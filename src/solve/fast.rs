@@ -19,25 +19,44 @@
 //! system of the interior-point method reduces to the small Schur complement
 //! `Ā D⁻¹ Āᵀ` (13 × 13 here), `D = H + Z_l S_l⁻¹ + Z_u S_u⁻¹`, factorised by Cholesky.
 //!
-//! # Method (Nocedal & Wright, *Numerical Optimization*, 2nd ed., 2006, §14.2 and §19.3;
-//! Mehrotra 1992)
+//! # Interior-point method (Nocedal & Wright, *Numerical Optimization*, 2nd ed., 2006, §14.2
+//! and §19.3; Mehrotra 1992)
 //! The KKT conditions of `min f(x)` s.t. `Ā x = b̄`, `l ≤ x ≤ u` with multipliers `y`
 //! (equalities), `z_l, z_u ≥ 0` (bounds) and slacks `s_l = x − l`, `s_u = u − x` are
 //! `∇f − Āᵀy − z_l + z_u = 0`, `Ā x = b̄`, `S_l z_l = μ e`, `S_u z_u = μ e` with `μ → 0`.
 //! Each iteration takes Mehrotra's predictor–corrector step on their linearisation, with the
-//! centring parameter `σ = (μ_aff / μ)³` and a common primal–dual step `α` of 99.5 % of the
-//! step to the boundary. The objective's Hessian is re-evaluated at every iterate (a convex
-//! separable objective, so each step is a Newton step on the perturbed KKT system).
-//! The iteration stops when the scaled primal and dual residuals are below `tol` and the mean
-//! complementarity below [`FAST_MU_TOL`].
+//! centring parameter `σ = (μ_aff / μ)³`, and a common primal–dual step: 99.5 % of the step to
+//! the boundary, halved until the residual norm of the perturbed KKT system falls (Boyd &
+//! Vandenberghe, *Convex Optimization*, 2004, §11.7.3; the plain Newton step replaces the
+//! corrector when that fails). The objective's Hessian is re-evaluated at every iterate. The
+//! Newton system is solved with a small primal regularisation and iterative refinement, which
+//! keeps the Schur complement well conditioned while the stability coefficients, which have no
+//! curvature, sit inside their optimal face. With polishing (the default) the method stops at
+//! [`POLISH_MU_TOL`]; otherwise at [`FAST_MU_TOL`] and [`FAST_DUAL_TOL`].
+//!
+//! # Polishing (active-set Newton)
+//! The cubic stress `Σ (c_i x_i)³` has no curvature at `x_i = 0`, so an interior-point method
+//! leaves a muscle whose optimum lies on its bound with a zero multiplier at
+//! `x ≈ (μ / 3c³)^{1/3}`, several mN. The converged point is therefore refined as Clarabel's is
+//! (`polish.rs`; OSQP's polishing, Stellato et al. 2020, §5): unknowns near a bound are pinned
+//! there, the others take exact Newton steps on `∇f − Āᵀy = 0`, `Ā x = b̄` (a proximal term on
+//! the unknowns without an objective term, whose optimum is not unique); a free unknown that
+//! reaches a bound is pinned, a cubic one that Newton only halves on its way to 0 is snapped
+//! onto it, and a pinned one whose multiplier has the wrong sign is released. The result is
+//! kept only when it is a KKT point (stationarity and rows at rounding level, signs right) that
+//! is no worse than the interior-point answer.
 //!
 //! # Warm start
-//! A [`FastSolver`] keeps the last solution (`x`, `y`, `z_l`, `z_u`, in the problem's units). The
-//! next solve of a problem with the same structure (same unknowns fixed, free and bounded)
-//! starts from it, moved into the interior: each slack at least [`WARM_SLACK`] (scaled units) and
-//! each complementarity product at least [`WARM_MU`]. Consecutive frames of a trial are nearly
-//! identical, which cuts the iterations roughly in half. The solution does not depend on the
-//! starting point beyond the stopping tolerances.
+//! A [`FastSolver`] keeps the last solution (`x`, `y`, `z_l`, `z_u`, in the problem's units;
+//! MODEL.md §5.5: "the previous frame's solution may seed the next"). The next solve of a
+//! problem with the same structure (same unknowns fixed, free and bounded) first runs the
+//! polishing Newton method from it directly — the previous frame's active set is almost always
+//! this frame's, so two to four Newton steps give this frame's KKT point. When that does not
+//! give a KKT point within [`POLISH_WARM_STEPS`] steps, the interior-point method starts from the
+//! previous solution moved into the interior (slacks at least [`WARM_SLACK`], complementarity
+//! products at least [`WARM_MU`], scaled units), and from the cold start if that fails. Either
+//! way the answer is the problem's optimum to the stopping tolerances; which path found it does
+//! not matter beyond them.
 //!
 //! # Failure and infeasibility
 //! When the iteration does not converge (iteration limit, stalled steps, or a diverging dual
@@ -95,7 +114,7 @@ pub const POLISH_DUAL_TOL: f64 = 1e-9;
 const POLISH_STATIONARITY: f64 = 1e-13;
 
 /// Newton steps an active-set warm start may take before the interior-point method takes over.
-const POLISH_WARM_STEPS: u32 = 12;
+pub const POLISH_WARM_STEPS: u32 = 12;
 
 /// Polishing: the proximal weight (scaled units) on free unknowns without an objective term,
 /// whose optimum is not unique; it changes the path, not the limit.

@@ -9,8 +9,16 @@
 //!
 //! This layer knows nothing of muscles: the caller maps rows and unknowns to names.
 //!
-//! - [`solve`] / [`solve_with`]: the Clarabel interior-point adapter (power cones for the cubic
-//!   objective, a quadratic `P` for the squared ones), with scaling and phase-1 diagnosis.
+//! - [`solve`] / [`solve_with`]: one problem with the solver that [`SolveOptions::solver`]
+//!   names ([`SolverKind`]): the Clarabel interior-point adapter (the default and the reference:
+//!   power cones for the cubic objective, a quadratic `P` for the squared ones, scaling,
+//!   polishing and phase-1 diagnosis), or the specialised solver below, started cold.
+//! - [`FastSolver`]: an interior-point method written for this structure (null-space
+//!   elimination of the free contact forces, a 13 × 13 Schur complement, Mehrotra's
+//!   predictor–corrector, active-set polishing), warm-started from the previous frame, with the
+//!   same phase-1 diagnosis and Clarabel as its fallback; about 30× faster per frame. The
+//!   pipeline uses it by default (`tests/fast_solver.rs` compares it with Clarabel on every frame
+//!   of the study grid).
 //! - [`check_kkt`]: an independent KKT verifier, cheap enough for every frame.
 //! - [`solve_reference`]: a dense barrier method for small instances, to cross-check Clarabel.
 //!
@@ -46,7 +54,10 @@ pub use conic::{
     solve, solve_with, Solution, SolveOptions, SolveStatus, SolverKind, MAX_SOLVED_RESIDUAL,
 };
 pub use diagnose::Infeasibility;
-pub use fast::{FastSolver, FAST_DUAL_TOL, FAST_MAX_ITER, FAST_MU_TOL, WARM_MU, WARM_SLACK};
+pub use fast::{
+    FastSolver, FAST_DUAL_TOL, FAST_MAX_ITER, FAST_MU_TOL, POLISH_DUAL_TOL, POLISH_MU_TOL,
+    POLISH_WARM_STEPS, WARM_MU, WARM_SLACK,
+};
 pub use kkt::{check_kkt, check_kkt_at, KktReport, ACTIVE_REL, BOUND_TOL};
 pub use problem::{ForceProblem, Objective, SolveError};
 pub use reference::{solve_reference, REFERENCE_MAX_N};

@@ -193,21 +193,39 @@ impl ForceProblem {
             Objective::SquaredForce { .. } => "objective.indices",
             _ => "objective.weights",
         };
-        let mut seen = vec![false; n];
-        for (k, (i, w)) in self.objective.terms().into_iter().enumerate() {
+        // Duplicate indices: a bit set on the stack for the shoulder's 60 unknowns (validation
+        // runs every frame; no allocation there).
+        let mut seen_small = [0u64; 2];
+        let mut seen_large = if n > 128 { vec![false; n] } else { Vec::new() };
+        let mut seen = |i: usize| -> bool {
+            if n > 128 {
+                std::mem::replace(&mut seen_large[i], true)
+            } else {
+                let (word, bit) = (i / 64, 1u64 << (i % 64));
+                let was = seen_small[word] & bit != 0;
+                seen_small[word] |= bit;
+                was
+            }
+        };
+        let terms: &mut dyn Iterator<Item = (usize, f64)> = match &self.objective {
+            Objective::CubicStress { weights } | Objective::SquaredStress { weights } => {
+                &mut weights.iter().copied()
+            }
+            Objective::SquaredForce { indices } => &mut indices.iter().map(|&i| (i, 1.0)),
+        };
+        for (k, (i, w)) in terms.enumerate() {
             if i >= n {
                 return Err(SolveError::InvalidValue {
                     field: format!("{field}[{k}]"),
                     message: format!("unknown index {i} is out of range (n = {n})"),
                 });
             }
-            if seen[i] {
+            if seen(i) {
                 return Err(SolveError::InvalidValue {
                     field: format!("{field}[{k}]"),
                     message: format!("unknown {i} is listed twice"),
                 });
             }
-            seen[i] = true;
             if !(w.is_finite() && w > 0.0) {
                 return Err(SolveError::InvalidValue {
                     field: format!("{field}[{k}]"),
@@ -272,17 +290,16 @@ impl ForceProblem {
     /// `(‖a x − b‖∞, relative residual)` where the relative residual divides by the size of the
     /// terms, `max(‖b‖∞, max_k Σ_j |a_kj x_j|)` (0 when both are 0).
     pub fn residual(&self, x: &DVector<f64>) -> (f64, f64) {
-        let r = &self.a * x - &self.b;
-        let abs = r.amax();
+        // Row by row, without allocating (this runs on every solved frame).
+        let mut abs = 0.0f64;
         let mut scale = self.b.amax();
         for k in 0..self.m() {
-            let row: f64 = self
-                .a
-                .row(k)
-                .iter()
-                .zip(x.iter())
-                .map(|(a, x)| (a * x).abs())
-                .sum();
+            let (mut r, mut row) = (-self.b[k], 0.0);
+            for (a, x) in self.a.row(k).iter().zip(x.iter()) {
+                r += a * x;
+                row += (a * x).abs();
+            }
+            abs = abs.max(r.abs());
             scale = scale.max(row);
         }
         let rel = if scale > 0.0 { abs / scale } else { abs };
