@@ -12,8 +12,8 @@ use shoulderlab::motion::reach::{dissertation_targets, DISSERTATION_LOADS_PCT};
 use shoulderlab::pipeline::{Load, Pipeline, Trial};
 use shoulderlab::solve::equilibrium::STAB;
 use shoulderlab::solve::{
-    check_kkt, solve, solve_reference, solve_with, FastSolver, SolveOptions, SolveStatus,
-    SolverKind,
+    check_kkt, check_kkt_at, solve, solve_reference, solve_with, FastSolver, SolveOptions,
+    SolveStatus, SolverKind,
 };
 use support::{shoulder_shaped, small_problem};
 
@@ -142,6 +142,7 @@ struct Tally {
     fast_infeasible: usize,
     clarabel_other: usize,
     fast_fallbacks: usize,
+    reference_not_optimal: usize,
     max_objective_rel: f64,
     max_force_diff: f64,
     failures: Vec<String>,
@@ -154,6 +155,7 @@ impl Tally {
         self.fast_infeasible += o.fast_infeasible;
         self.clarabel_other += o.clarabel_other;
         self.fast_fallbacks += o.fast_fallbacks;
+        self.reference_not_optimal += o.reference_not_optimal;
         self.max_objective_rel = self.max_objective_rel.max(o.max_objective_rel);
         self.max_force_diff = self.max_force_diff.max(o.max_force_diff);
         self.failures.extend(o.failures);
@@ -252,26 +254,32 @@ fn fast_solver_matches_clarabel_on_every_frame_of_the_study_grid() {
                         let x = nalgebra::DVector::from_column_slice(&f.x);
                         let objective = problem.objective_value(&x);
                         let r = rel_diff(objective, c.objective);
-                        tally.max_objective_rel = tally.max_objective_rel.max(r);
-                        if r > 1e-6 {
+                        // The force that differs most (unknowns 0–51, see the doc comment).
+                        let (jmax, d) = (0..STAB)
+                            .map(|j| (j, (f.x[j] - c.x[j]).abs()))
+                            .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
+                        if r > 1e-6 || d > 1e-3 {
+                            // Only where Clarabel's answer is no verified optimum (an unpolished
+                            // "almost solved" iterate) is the fast answer judged on its own:
+                            // it must pass the KKT check at 1e-9 and match the objective.
+                            let reference_ok =
+                                check_kkt(&problem, &c, 1e-6).is_ok_and(|k| k.passed);
+                            let fast_ok = check_kkt_at(&problem, &x, 1e-9).is_ok_and(|k| k.passed);
+                            if !reference_ok && fast_ok && r <= 1e-6 {
+                                tally.reference_not_optimal += 1;
+                                continue;
+                            }
                             tally.failures.push(format!(
-                                "{}: objective {objective} vs Clarabel {}",
+                                "{}: objective {objective} vs Clarabel {} (rel {r:.1e}); \
+                                 unknown {jmax} = {} N vs Clarabel {} N",
                                 what(i),
-                                c.objective
+                                c.objective,
+                                f.x[jmax],
+                                c.x[jmax]
                             ));
                         }
-                        for j in 0..STAB {
-                            let d = (f.x[j] - c.x[j]).abs();
-                            tally.max_force_diff = tally.max_force_diff.max(d);
-                            if d > 1e-3 {
-                                tally.failures.push(format!(
-                                    "{}: unknown {j} = {} N vs Clarabel {} N",
-                                    what(i),
-                                    f.x[j],
-                                    c.x[j]
-                                ));
-                            }
-                        }
+                        tally.max_objective_rel = tally.max_objective_rel.max(r);
+                        tally.max_force_diff = tally.max_force_diff.max(d);
                         if f.relative_residual > 1e-9 {
                             tally.failures.push(format!(
                                 "{}: relative residual {}",
@@ -295,14 +303,16 @@ fn fast_solver_matches_clarabel_on_every_frame_of_the_study_grid() {
     }
     eprintln!(
         "{} frames: max objective rel diff {:.2e}, max force diff {:.2e} N; infeasible: \
-         Clarabel {}, fast {}; Clarabel otherwise unsolved: {}; fast fell back to Clarabel: {}",
+         Clarabel {}, fast {}; Clarabel otherwise unsolved: {}; fast fell back to Clarabel: {}; \
+         Clarabel's answer not a verified optimum (fast checked alone): {}",
         total.frames,
         total.max_objective_rel,
         total.max_force_diff,
         total.clarabel_infeasible,
         total.fast_infeasible,
         total.clarabel_other,
-        total.fast_fallbacks
+        total.fast_fallbacks,
+        total.reference_not_optimal
     );
     assert_eq!(total.frames, 2 * 78 * 3 * 175);
     assert!(

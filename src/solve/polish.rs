@@ -96,7 +96,10 @@ pub(crate) fn polish(
                 1 => reduced[j],
                 _ => 0.0,
             };
-            if wrong > 1e-9 * scale && worst.is_none_or(|(_, w)| wrong > w) {
+            // 1e-12, not 1e-9: a cubic term's gradient 3 w³ x² is tiny for a force of a few mN,
+            // and a looser test left such muscles on their bound (found by the comparison with
+            // the fast solver over the study grid, tests/fast_solver.rs).
+            if wrong > 1e-12 * scale && worst.is_none_or(|(_, w)| wrong > w) {
                 worst = Some((j, wrong));
             }
         }
