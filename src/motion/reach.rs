@@ -316,19 +316,28 @@ pub fn home_point(model: &Model) -> Vec3 {
     poses.get(Bone::Humerus).origin + Vec3::new(0.0, 0.35, -0.30) * model.scale
 }
 
-/// Reach `target` with the least torso lean: towards the target's azimuth when it is too far
-/// (up to [`MAX_TORSO_LEAN_DEG`]), away from it when it is too close for the elbow to fold (up to
-/// [`MAX_TORSO_LEAN_AWAY_DEG`]).
-pub fn reach_posture(model: &Model, target: &Vec3) -> Option<ArmSolution> {
+/// The first stage of [`reach_posture`]: the upright posture, else a bracket of the least lean.
+enum LeanScan {
+    /// Reached without leaning.
+    Upright(ArmSolution),
+    /// Not reached at lean `lo`, reached at `hi` (rad).
+    Bracket { lo: f64, hi: f64 },
+    /// Not reached at any lean tried.
+    Unreachable,
+}
+
+/// IK at a given torso lean towards (or away from) the target's azimuth.
+fn arm_at_lean(model: &Model, target: &Vec3, lean: f64) -> Option<ArmSolution> {
     let hint = target.y.atan2(target.x);
     // Lean direction: the target's azimuth from straight ahead, limited to a lateral bend
     // (a seated person does not lean backwards to the side).
     let az = target.x.atan2(target.y).clamp(deg(-90.0), deg(90.0));
-    let ok = |lean: f64| {
-        solve_arm(model, target, (lean, az), hint).filter(|s| s.error_m < IK_TOLERANCE_M)
-    };
-    if let Some(s) = ok(0.0) {
-        return Some(s);
+    solve_arm(model, target, (lean, az), hint).filter(|s| s.error_m < IK_TOLERANCE_M)
+}
+
+fn lean_scan(model: &Model, target: &Vec3) -> LeanScan {
+    if let Some(s) = arm_at_lean(model, target, 0.0) {
+        return LeanScan::Upright(s);
     }
     // Too far or too close at the upright posture?
     let (poses, _, _) = model.pose(&Posture::hanging());
@@ -341,25 +350,40 @@ pub fn reach_posture(model: &Model, target: &Vec3) -> Option<ArmSolution> {
         deg(MAX_TORSO_LEAN_DEG)
     };
     let mut lo = 0.0;
-    let mut hi = None;
     for k in 1..=9 {
         let t = limit * k as f64 / 9.0;
-        if ok(t).is_some() {
-            hi = Some(t);
-            break;
+        if arm_at_lean(model, target, t).is_some() {
+            return LeanScan::Bracket { lo, hi: t };
         }
         lo = t;
     }
-    let mut hi = hi?;
+    LeanScan::Unreachable
+}
+
+/// Reach `target` with the least torso lean: towards the target's azimuth when it is too far
+/// (up to [`MAX_TORSO_LEAN_DEG`]), away from it when it is too close for the elbow to fold (up to
+/// [`MAX_TORSO_LEAN_AWAY_DEG`]).
+pub fn reach_posture(model: &Model, target: &Vec3) -> Option<ArmSolution> {
+    let (mut lo, mut hi) = match lean_scan(model, target) {
+        LeanScan::Upright(s) => return Some(s),
+        LeanScan::Unreachable => return None,
+        LeanScan::Bracket { lo, hi } => (lo, hi),
+    };
     for _ in 0..30 {
         let mid = 0.5 * (lo + hi);
-        if ok(mid).is_some() {
+        if arm_at_lean(model, target, mid).is_some() {
             hi = mid;
         } else {
             lo = mid;
         }
     }
-    ok(hi)
+    arm_at_lean(model, target, hi)
+}
+
+/// Whether [`reach_posture`] finds a posture for `target` (without searching for the least
+/// lean, which the answer does not depend on).
+fn reachable(model: &Model, target: &Vec3) -> bool {
+    !matches!(lean_scan(model, target), LeanScan::Unreachable)
 }
 
 /// Maximum reach d_max [m] along the direction of `target` (MODEL.md §2.2).
@@ -371,7 +395,7 @@ pub fn max_reach(model: &Model, target: &Target) -> f64 {
     let mut found = false;
     for k in 0..33 {
         let d = 0.05 + 0.05 * k as f64;
-        if reach_posture(model, &(u * d)).is_some() {
+        if reachable(model, &(u * d)) {
             lo = d;
             found = true;
         } else if found {
@@ -384,7 +408,7 @@ pub fn max_reach(model: &Model, target: &Target) -> f64 {
     }
     for _ in 0..25 {
         let mid = 0.5 * (lo + hi);
-        if reach_posture(model, &(u * mid)).is_some() {
+        if reachable(model, &(u * mid)) {
             lo = mid;
         } else {
             hi = mid;

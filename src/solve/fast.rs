@@ -77,7 +77,7 @@ use super::conic::{solve_clarabel, Solution, SolveOptions, SolveStatus, SolverKi
 use super::diagnose::diagnose;
 use super::problem::{ForceProblem, Objective, Scaling, SolveError};
 
-/// Iteration limit of the interior-point method (the shoulder needs 8–25).
+/// Iteration limit of the interior-point method (the shoulder needs 8–20 cold, 0–5 warm).
 pub const FAST_MAX_ITER: u32 = 80;
 
 /// Stop when the mean complementarity `μ` (scaled units) falls below this.
@@ -126,8 +126,7 @@ const POLISH_SNAP: f64 = 1e-4;
 
 /// Polishing releases a pinned unknown whose multiplier has the wrong sign by more than this
 /// fraction of the largest gradient component. Tight, because a cubic term's gradient
-/// `3 c³ x²` is tiny for small forces: at 1e-9 (the Clarabel path's polish) a muscle of a
-/// few mN could stay snapped to 0.
+/// `3 c³ x²` is tiny for small forces: at 1e-9 a muscle of a few mN could stay snapped to 0.
 const POLISH_RELEASE: f64 = 1e-12;
 
 /// Iterative refinement steps per Newton direction.
@@ -226,8 +225,6 @@ pub struct FastSolver {
     zl_ipm: Vec<f64>,
     zu_ipm: Vec<f64>,
     y_ipm: Vec<f64>,
-    /// Mean complementarity of the converged point.
-    mu_final: f64,
     // Work (rows).
     rp: Vec<f64>,
     rhs: Vec<f64>,
@@ -364,7 +361,7 @@ impl FastSolver {
         self.warm
     }
 
-    /// Interior-point iterations of the last solve (0 when it went straight to the fallback).
+    /// Interior-point iterations of the last solve (0 when the active-set warm start sufficed).
     pub fn last_iterations(&self) -> u32 {
         self.last_iterations
     }
@@ -400,7 +397,7 @@ impl FastSolver {
             if self.polish(options, true) {
                 let mut solution = self.finish(problem);
                 solution.polished = true;
-                self.save_warm(problem);
+                self.save_warm();
                 return Ok(solution);
             }
         }
@@ -433,7 +430,7 @@ impl FastSolver {
         if outcome == Outcome::Converged {
             let mut solution = self.finish(problem);
             solution.polished = polished;
-            self.save_warm(problem);
+            self.save_warm();
             return Ok(solution);
         }
         self.warm = false;
@@ -772,10 +769,11 @@ impl FastSolver {
                 *tk -= a * xc;
             }
         }
+        // Back substitution with R, the upper triangle of the reflected `af`.
         for k in (0..r).rev() {
             let mut v = t[k];
-            for q in k + 1..r {
-                v -= self.af[q * m + k] * t[q];
+            for (q, tq) in t.iter().enumerate().take(r).skip(k + 1) {
+                v -= self.af[q * m + k] * tq;
             }
             t[k] = v / self.af[k * m + k];
         }
@@ -785,11 +783,12 @@ impl FastSolver {
     fn apply_q(&self, v: &mut [f64], transpose: bool) {
         let m = self.m;
         let mut one = |k: usize| {
-            let base = k * m;
-            let dot: f64 = (k..m).map(|r| self.hv[base + r] * v[r]).sum();
+            let h = &self.hv[k * m + k..k * m + m];
+            let tail = &mut v[k..m];
+            let dot: f64 = h.iter().zip(tail.iter()).map(|(a, b)| a * b).sum();
             let s = self.hbeta[k] * dot;
-            for r in k..m {
-                v[r] -= s * self.hv[base + r];
+            for (x, a) in tail.iter_mut().zip(h) {
+                *x -= s * a;
             }
         };
         if transpose {
@@ -847,8 +846,8 @@ impl FastSolver {
         let m = self.m;
         let mut t = std::mem::take(&mut self.tmp_m);
         fit(&mut t, m);
-        for k in 0..m {
-            t[k] = self.warm_y[k] * zscale / self.row_scale[k];
+        for ((t, y), rs) in t.iter_mut().zip(&self.warm_y).zip(&self.row_scale) {
+            *t = y * zscale / rs;
         }
         self.apply_q(&mut t, true);
         let r = self.rank;
@@ -875,7 +874,6 @@ impl FastSolver {
                 && r.rd_norm <= dual_tol * (1.0 + r.g_norm)
                 && r.mu <= mu_tol
             {
-                self.mu_final = r.mu;
                 return Outcome::Converged;
             }
             if iter == max_iter {
@@ -1134,6 +1132,7 @@ impl FastSolver {
         let b_norm = self.bt[self.rank..]
             .iter()
             .fold(0.0f64, |a, v| a.max(v.abs()));
+        // (The mean complementarity, which needs the number of bounds, is not used here.)
         let nc = 1.0;
         let rp0 = self.residuals(nc).rp_norm;
         // Start: unknowns nearer their bound than their multiplier is to zero are pinned.
@@ -1508,7 +1507,7 @@ impl FastSolver {
     }
 
     /// Keeps the converged point, in the problem's units, for the next warm start.
-    fn save_warm(&mut self, problem: &ForceProblem) {
+    fn save_warm(&mut self) {
         let (m, n) = (self.m, self.n);
         let fs = self.fs;
         let zscale = self.obj_scale / fs;
@@ -1520,7 +1519,6 @@ impl FastSolver {
             self.warm_zl[j] = self.zl[c] * zscale;
             self.warm_zu[j] = self.zu[c] * zscale;
         }
-        let _ = problem;
         // y̆ = Q [0; ȳ], y_k = row_scale_k · y̆_k · obj_scale / fs.
         let r = self.rank;
         let mut t = std::mem::take(&mut self.tmp_m);
@@ -1528,8 +1526,8 @@ impl FastSolver {
         t[r..m].copy_from_slice(&self.y);
         self.apply_q(&mut t, false);
         fit(&mut self.warm_y, m);
-        for k in 0..m {
-            self.warm_y[k] = t[k] * self.row_scale[k] * zscale;
+        for ((y, t), rs) in self.warm_y.iter_mut().zip(&t).zip(&self.row_scale) {
+            *y = t * rs * zscale;
         }
         self.tmp_m = t;
         self.warm = true;
