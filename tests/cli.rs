@@ -165,3 +165,48 @@ fn reach_then_torques_and_bad_files() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("maximum reach"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `--solver` picks the muscle force solver; both give the same hold-window forces, and an
+/// unknown name is a clear error.
+#[test]
+fn run_with_either_solver_and_a_bad_solver_name() {
+    let run = |solver: &str| {
+        bin()
+            .args([
+                "run",
+                "--azimuth",
+                "0",
+                "--elevation",
+                "35",
+                "--distance",
+                "85",
+                "--load",
+                "25%",
+                "--solver",
+                solver,
+            ])
+            .output()
+            .expect("runs")
+    };
+    let summary = |out: &std::process::Output| -> Vec<String> {
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        // Everything but the first line, which has the time taken.
+        String::from_utf8_lossy(&out.stdout)
+            .lines()
+            .skip(1)
+            .map(str::to_string)
+            .collect()
+    };
+    let fast = summary(&run("fast"));
+    let clarabel = summary(&run("clarabel"));
+    assert!(fast.iter().any(|l| l.contains("nMFP")), "{fast:?}");
+    assert_eq!(fast, clarabel);
+    let bad = run("simplex");
+    assert!(!bad.status.success());
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(err.contains("simplex") && err.contains("fast or clarabel"), "{err}");
+}
