@@ -234,6 +234,8 @@ pub struct FastSolver {
     adx: Vec<f64>,
     schur: Vec<f64>,
     tmp_m: Vec<f64>,
+    rhs_m: Vec<f64>,
+    size_m: Vec<f64>,
     // Warm start, in the problem's units (length n, n, n, m).
     warm: bool,
     warm_x: Vec<f64>,
@@ -1483,7 +1485,32 @@ impl FastSolver {
             x[self.f_idx[self.perm[k]]] = t[k] * fs;
         }
         self.tmp_m = t;
-        let (residual_inf_norm, relative_residual) = problem.residual(&x);
+        // `ForceProblem::residual`, column by column into the work buffers (the matrix is
+        // column-major; this runs on every frame).
+        let m = self.m;
+        let (r, size) = (&mut self.rhs_m, &mut self.size_m);
+        fit(r, m);
+        fit(size, m);
+        for (r, b) in r.iter_mut().zip(problem.b.iter()) {
+            *r = -b;
+        }
+        for (col, &xj) in problem.a.as_slice().chunks_exact(m.max(1)).zip(x.iter()) {
+            if m == 0 || xj == 0.0 {
+                continue;
+            }
+            for ((r, s), a) in r.iter_mut().zip(size.iter_mut()).zip(col) {
+                let t = a * xj;
+                *r += t;
+                *s += t.abs();
+            }
+        }
+        let residual_inf_norm = r.iter().fold(0.0f64, |acc, v| acc.max(v.abs()));
+        let scale = size.iter().fold(problem.b.amax(), |acc, v| acc.max(*v));
+        let relative_residual = if scale > 0.0 {
+            residual_inf_norm / scale
+        } else {
+            residual_inf_norm
+        };
         let objective = match &problem.objective {
             Objective::CubicStress { weights } => {
                 weights.iter().map(|&(i, w)| (w * x[i]).abs().powi(3)).sum()
