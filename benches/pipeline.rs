@@ -1,8 +1,8 @@
 //! Benchmarks of the muscle force stage on real frames (issues "Numeric core III" and 8, "Live
 //! speed"), all on one core, for the default trial (mean male, forward reach: azimuth 0°,
 //! elevation 35°, 85 % of reach, 25 % load):
-//! - one hold frame solved by Clarabel and by the fast solver (cold, and warm from the previous
-//!   frame);
+//! - one hold frame solved by Clarabel and by the fast solver (cold; and two consecutive frames
+//!   warm-started from each other);
 //! - one whole frame in time order: geometry (rhythm, wrapping, moment arms), the geometric part
 //!   of the equilibrium system, assembly and the warm-started fast solve (goal ≤ 0.5 ms);
 //! - the whole trial from scratch (reach synthesis, geometry, inverse dynamics, systems, 175
@@ -55,13 +55,14 @@ fn bench(c: &mut Criterion) {
             solver.solve(black_box(&problem), &fast)
         })
     });
-    g.bench_function("fast_solve_hold_frame_warm", |b| {
+    g.bench_function("fast_solve_two_hold_frames_warm", |b| {
+        // Frames 99 and 100 in turn, each warm-started from the other's solution as the
+        // pipeline warm-starts from the previous frame: half the time is one warm solve.
         let mut solver = FastSolver::new();
+        let _ = solver.solve(&previous, &fast);
         b.iter(|| {
-            // Warm from the previous frame's solution, as in the pipeline.
-            solver.reset();
-            let _ = solver.solve(&previous, &fast);
-            solver.solve(black_box(&problem), &fast)
+            let _ = solver.solve(black_box(&problem), &fast);
+            solver.solve(black_box(&previous), &fast)
         })
     });
 

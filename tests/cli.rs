@@ -208,5 +208,8 @@ fn run_with_either_solver_and_a_bad_solver_name() {
     let bad = run("simplex");
     assert!(!bad.status.success());
     let err = String::from_utf8_lossy(&bad.stderr);
-    assert!(err.contains("simplex") && err.contains("fast or clarabel"), "{err}");
+    assert!(
+        err.contains("simplex") && err.contains("fast or clarabel"),
+        "{err}"
+    );
 }
