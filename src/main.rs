@@ -143,6 +143,19 @@ struct ModelEditArgs {
     /// Solve against the static loads instead of the dynamic ones.
     #[arg(long)]
     static_loads: bool,
+    /// Muscle force solver: fast (specialised, warm-started) or clarabel (the reference).
+    #[arg(long, default_value = "fast")]
+    solver: String,
+}
+
+/// `--solver` as a [`shoulderlab::solve::SolverKind`].
+fn solver_kind(name: &str) -> Result<shoulderlab::solve::SolverKind> {
+    use shoulderlab::solve::SolverKind;
+    match name {
+        "fast" => Ok(SolverKind::Fast),
+        "clarabel" => Ok(SolverKind::Clarabel),
+        o => bail!("--solver {o:?}: use fast or clarabel"),
+    }
 }
 
 impl ModelEditArgs {
@@ -213,6 +226,7 @@ impl TrialArgs {
                 disable: Vec::new(),
                 bound_scale: 1.0,
                 static_loads: false,
+                solver: "fast".into(),
             },
         }
     }
@@ -281,6 +295,9 @@ struct StudyArgs {
     /// Overwrite an existing output.
     #[arg(long)]
     force: bool,
+    /// Muscle force solver: fast (specialised, warm-started) or clarabel (the reference).
+    #[arg(long, default_value = "fast")]
+    solver: String,
 }
 
 #[derive(Args, Clone)]
@@ -694,6 +711,7 @@ fn run_trial(a: &RunArgs) -> Result<()> {
     use shoulderlab::pipeline::Pipeline;
     let (trial, subject) = a.trial.trial()?;
     let mut p = Pipeline::new(trial)?;
+    p.solve_options.solver = solver_kind(&a.trial.edits.solver)?;
     let started = std::time::Instant::now();
     let eval = p.evaluate()?;
     let elapsed = started.elapsed();
@@ -819,8 +837,7 @@ fn write_run_outputs(
 
 fn study(a: &StudyArgs) -> Result<()> {
     use shoulderlab::motion::reach::{dissertation_targets, DISSERTATION_LOADS_PCT};
-    use shoulderlab::pipeline::{Load, Pipeline, Trial};
-    use shoulderlab::study::{study_header, study_row, Condition};
+    use shoulderlab::study::{dissertation_study, study_header};
     if a.grid != "dissertation" {
         bail!("--grid {:?}: only `dissertation` is available", a.grid);
     }
@@ -832,6 +849,7 @@ fn study(a: &StudyArgs) -> Result<()> {
         .iter()
         .map(|n| subject_preset(n))
         .collect::<Result<_>>()?;
+    let solver = solver_kind(&a.solver)?;
     let targets = dissertation_targets();
     let total = subjects.len() * targets.len() * DISSERTATION_LOADS_PCT.len() * a.theta.len();
     let bar = indicatif::ProgressBar::new(total as u64);
@@ -844,30 +862,9 @@ fn study(a: &StudyArgs) -> Result<()> {
     let mut out = study_header().join(",");
     out.push('\n');
     let started = std::time::Instant::now();
-    for subject in &subjects {
-        for target in &targets {
-            // One pipeline per target: the loads and ϑ re-use its cached motion and geometry.
-            let first = Trial::reach(subject.clone(), *target, Load::PercentOfStrength(0.0));
-            let mut pipe = Pipeline::new(first)?;
-            for &pct in &DISSERTATION_LOADS_PCT {
-                for &theta in &a.theta {
-                    pipe.set_load(Load::PercentOfStrength(pct));
-                    let mut params = pipe.trial().params.clone();
-                    params.stability_multiplier = theta;
-                    pipe.set_params(params)?;
-                    let eval = pipe.evaluate()?;
-                    let cond = Condition {
-                        subject: subject.name.clone(),
-                        target: *target,
-                        load_pct: pct,
-                        theta,
-                    };
-                    out.push_str(&study_row(&cond, &eval).join(","));
-                    out.push('\n');
-                    bar.inc(1);
-                }
-            }
-        }
+    for row in dissertation_study(&subjects, &a.theta, solver, &|| bar.inc(1))? {
+        out.push_str(&row.join(","));
+        out.push('\n');
     }
     bar.finish_and_clear();
     write_atomic(&a.out, out.as_bytes())?;
