@@ -18,6 +18,8 @@
 //! results equal the serial (and browser) ones bit for bit.
 
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Arc;
 
 use crate::dynamics::{
     inverse_dynamics, load_from_strength_percent, DynamicsError, DynamicsOptions, InverseDynamics,
@@ -127,6 +129,12 @@ pub enum PipelineError {
     /// Muscle model parameters.
     #[error(transparent)]
     Parameter(#[from] ParameterError),
+    /// [`Progress::cancel`] was called while the trial was being evaluated. The stages that
+    /// finished stay cached; the solve stage is left empty (nothing half-solved is kept).
+    #[error(
+        "the evaluation was cancelled before every frame was solved (a newer request replaced it)"
+    )]
+    Cancelled,
     /// The solver refused a problem (a bug rather than bad input).
     #[error("frame {frame}: {source}")]
     Solve {
@@ -349,6 +357,56 @@ type MotionStage = (
 /// Frames per warm-start chunk ([`Pipeline::warm_start_chunk`]).
 pub const DEFAULT_WARM_START_CHUNK: usize = 16;
 
+/// How far an evaluation has got, and a way to stop it: a live view that re-solves after every
+/// slider move cancels the solve in flight. Clones share the same state, so one clone can be
+/// given to [`Pipeline::progress`] and another read or cancelled from another thread.
+#[derive(Debug, Clone, Default)]
+pub struct Progress {
+    cancel: Arc<AtomicBool>,
+    frames_done: Arc<AtomicUsize>,
+    frames_total: Arc<AtomicUsize>,
+}
+
+impl Progress {
+    /// Not cancelled, nothing solved.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Stop the evaluation at the next frame (or stage): it returns
+    /// [`PipelineError::Cancelled`]. Cancelling is permanent for this progress and its clones.
+    pub fn cancel(&self) {
+        self.cancel.store(true, Ordering::Relaxed);
+    }
+
+    /// Whether [`Progress::cancel`] was called.
+    pub fn is_cancelled(&self) -> bool {
+        self.cancel.load(Ordering::Relaxed)
+    }
+
+    /// (frames solved, frames to solve) of the solve stage; (0, 0) before it starts, and
+    /// both equal to the trial's frame count once the solve is done or was cached.
+    pub fn frames(&self) -> (usize, usize) {
+        (
+            self.frames_done.load(Ordering::Relaxed),
+            self.frames_total.load(Ordering::Relaxed),
+        )
+    }
+
+    fn check(&self) -> Result<(), PipelineError> {
+        if self.is_cancelled() {
+            Err(PipelineError::Cancelled)
+        } else {
+            Ok(())
+        }
+    }
+
+    fn start(&self, total: usize, done: usize) {
+        self.frames_total.store(total, Ordering::Relaxed);
+        self.frames_done.store(done, Ordering::Relaxed);
+    }
+}
+
 /// Staged evaluation with caches (module docs).
 #[derive(Debug)]
 pub struct Pipeline {
@@ -368,6 +426,9 @@ pub struct Pipeline {
     /// its first frame cold. Chunks are the unit of parallel work, and they do not depend on
     /// the number of threads, so parallel, serial and browser results are identical.
     pub warm_start_chunk: usize,
+    /// Progress of the current evaluation and its cancel switch (give it a clone to watch or
+    /// stop an evaluation from another thread; replace it with a fresh one for the next job).
+    pub progress: Progress,
 }
 
 impl Pipeline {
@@ -386,6 +447,7 @@ impl Pipeline {
             solve_options: SolveOptions::fast(),
             parallel: true,
             warm_start_chunk: DEFAULT_WARM_START_CHUNK,
+            progress: Progress::new(),
         })
     }
 
@@ -464,6 +526,7 @@ impl Pipeline {
         if self.motion.is_some() {
             return Ok(());
         }
+        self.progress.check()?;
         let (mut motion, postures, phases, target_point) = match &self.trial.source {
             MotionSource::Reach { target, timing } => {
                 let t = synthesize_reach(&self.model, target, timing)?;
@@ -503,6 +566,7 @@ impl Pipeline {
         if self.dynamics.is_some() {
             return Ok(());
         }
+        self.progress.check()?;
         let Some((motion, ..)) = &self.motion else {
             return Ok(());
         };
@@ -522,12 +586,15 @@ impl Pipeline {
 
     fn ensure_solved(&mut self) -> Result<(), PipelineError> {
         self.ensure_dynamics()?;
-        if self.solved.is_some() {
+        if let Some(frames) = &self.solved {
+            self.progress.start(frames.len(), frames.len());
             return Ok(());
         }
         let (Some((.., systems)), Some((id, _))) = (&self.motion, &self.dynamics) else {
             return Ok(());
         };
+        let progress = &self.progress;
+        progress.start(systems.len(), 0);
         let loads = if self.trial.dynamic {
             &id.dynamic_loads
         } else {
@@ -546,6 +613,7 @@ impl Pipeline {
             let frames = k * chunk..(k * chunk + chunk).min(n);
             let mut out = Vec::with_capacity(frames.len());
             for i in frames {
+                progress.check()?;
                 let ext = external_loads(&loads[i]);
                 assemble_from(model, &systems[i], &ext, params, &mut problem);
                 let s = match opts.solver {
@@ -557,6 +625,7 @@ impl Pipeline {
                     source,
                 })?;
                 out.push(frame_result(&problem, &systems[i], params, s));
+                progress.frames_done.fetch_add(1, Ordering::Relaxed);
             }
             Ok(out)
         };

@@ -6,6 +6,7 @@
 
 use std::time::Duration;
 
+use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use shoulderlab::app::{LoadInput, Scenario, ShoulderApp};
@@ -54,12 +55,24 @@ fn default_screen_and_theta_change() {
     assert!(h.query_all_by_label_contains("Play").count() > 0);
     h.snapshot("app_default");
 
-    // Moving ϑ to 0.4 (what the slider's change does) re-solves; the forces change.
+    // Drag the ϑ slider with the mouse to its left end (0.4): the trial re-solves (the
+    // solves requested on the way are cancelled by the next) and the forces change.
     let before = forces(h.state());
-    let mut s = h.state().settings.scenario.clone();
-    s.theta = 0.4;
-    h.state_mut().set_scenario(s);
-    assert!(h.state().solving());
+    let rail = h
+        .get_by_role_and_label(Role::Slider, "stability multiplier θ")
+        .rect();
+    h.hover_at(rail.center());
+    h.run_steps(2);
+    h.drag_at(rail.center());
+    h.run_steps(2);
+    for k in 1..=8 {
+        let x = rail.center().x - (rail.width() * 0.7) * k as f32 / 8.0;
+        h.hover_at(egui::pos2(x, rail.center().y));
+        h.run_steps(2);
+    }
+    h.drop_at(egui::pos2(rail.left() - 20.0, rail.center().y));
+    h.run_steps(2);
+    assert_eq!(h.state().settings.scenario.theta, 0.4, "the slider moved");
     assert!(h.state_mut().wait_for_solve(SOLVE));
     h.run_steps(3);
     let after = forces(h.state());

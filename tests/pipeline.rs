@@ -212,6 +212,66 @@ fn caches_rerun_only_what_changed() {
     assert!(p.set_params(bad).is_err());
 }
 
+/// A live view cancels the solve in flight when a slider moves again: cancelling before the
+/// evaluation stops it at the first stage; cancelling from another thread stops it within a
+/// frame, keeps the finished stages cached and nothing half-solved, and the next evaluation
+/// (with a fresh progress) gives the same frames as a pipeline that was never cancelled.
+#[test]
+fn an_evaluation_is_cancelled_at_its_next_frame_and_leaves_no_half_solved_stage() {
+    use shoulderlab::pipeline::{PipelineError, Progress};
+    use shoulderlab::solve::SolverKind;
+    let trial = Trial::reach(
+        Subject::male_mean(),
+        forward(),
+        Load::PercentOfStrength(25.0),
+    );
+    let mut p = Pipeline::new(trial.clone()).expect("pipeline");
+    p.progress.cancel();
+    assert!(matches!(p.evaluate(), Err(PipelineError::Cancelled)));
+    assert_eq!(p.cached(), (false, false, false));
+    assert_eq!(p.progress.frames(), (0, 0));
+
+    // Cancel from another thread once the first frame is solved. Serial Clarabel (a few ms a
+    // frame) leaves the watcher hundreds of milliseconds to see it before the trial is done.
+    p.progress = Progress::new();
+    p.parallel = false;
+    p.solve_options.solver = SolverKind::Clarabel;
+    let watcher = p.progress.clone();
+    let handle = std::thread::spawn(move || loop {
+        if watcher.frames().0 >= 1 {
+            watcher.cancel();
+            return watcher.frames();
+        }
+        std::thread::yield_now();
+    });
+    let r = p.evaluate();
+    let seen = handle.join().expect("watcher");
+    assert!(matches!(r, Err(PipelineError::Cancelled)), "{:?}", r.err());
+    let (done, total) = p.progress.frames();
+    assert_eq!(total, 175);
+    assert!(
+        done >= seen.0 && done < total,
+        "stopped after {done} of {total} frames (the watcher saw {seen:?})"
+    );
+    assert_eq!(
+        p.cached(),
+        (true, true, false),
+        "finished stages stay, no half solve"
+    );
+
+    p.progress = Progress::new();
+    p.solve_options.solver = SolverKind::Fast;
+    let again = p.evaluate().expect("evaluates");
+    assert_eq!(p.progress.frames(), (175, 175));
+    let fresh = Pipeline::new(trial)
+        .expect("pipeline")
+        .evaluate()
+        .expect("evaluates");
+    for (a, b) in again.frames.iter().zip(&fresh.frames) {
+        assert_eq!(a.x, b.x);
+    }
+}
+
 #[test]
 fn parallel_equals_serial_bit_for_bit_and_rows_are_deterministic() {
     let trial = Trial::reach(

@@ -627,6 +627,13 @@ impl ShoulderApp {
             ui.separator();
             if self.solving() {
                 ui.spinner();
+                if let Some((done, total)) = self.solver.progress() {
+                    ui.add(
+                        egui::ProgressBar::new(done as f32 / total as f32)
+                            .desired_width(90.0)
+                            .text(format!("{done}/{total} frames")),
+                    );
+                }
             }
             ui.label(&self.status);
         });

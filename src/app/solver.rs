@@ -4,8 +4,9 @@
 //! Out: [`Solved`] (the evaluation and the model it was evaluated with), or an error message
 //! naming the file, frame or field. On native targets the solve runs on a worker thread that
 //! keeps its [`Pipeline`] between jobs, so a ϑ or load change re-uses the cached geometry and
-//! dynamics; a newer job replaces any queued one, and the result of a job overtaken while it
-//! ran is dropped. In the browser (one thread) the same code runs inline.
+//! dynamics. A newer job cancels the one in flight at its next frame ([`Progress`]) and
+//! replaces any queued one; the worker reports how many frames are solved so far. In the
+//! browser (one thread) the same code runs inline.
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -16,7 +17,7 @@ use crate::model::geometry::Model;
 use crate::model::rhythm::{AlphaCForm, DickersonRhythm};
 use crate::model::subject::Subject;
 use crate::motion::reach::{ReachTiming, Target};
-use crate::pipeline::{Evaluation, Load, MotionSource, Pipeline, Trial};
+use crate::pipeline::{Evaluation, Load, MotionSource, Pipeline, PipelineError, Progress, Trial};
 use crate::scene::BoneMeshes;
 use crate::solve::equilibrium::{ObjectiveKind, SystemParameters};
 
@@ -155,8 +156,9 @@ impl SolveCore {
         }
     }
 
-    /// Evaluate a scenario, re-using cached stages where the pipeline allows.
-    pub fn solve(&mut self, scenario: &Scenario) -> Result<Solved, String> {
+    /// Evaluate a scenario, re-using cached stages where the pipeline allows; `progress`
+    /// counts the solved frames and can cancel the evaluation.
+    pub fn solve(&mut self, scenario: &Scenario, progress: &Progress) -> Result<Solved, String> {
         let started = Instant::now();
         let trial = scenario.trial();
         let reuse = self.pipeline.as_ref().is_some_and(|p| {
@@ -179,8 +181,11 @@ impl SolveCore {
             self.pipeline = Some(Pipeline::new(trial.clone()).map_err(|e| e.to_string())?);
         }
         let p = self.pipeline.as_mut().ok_or("no pipeline")?;
+        p.progress = progress.clone();
         let evaluation = match p.evaluate() {
             Ok(e) => e,
+            // The finished stages stay valid for the next job.
+            Err(e @ PipelineError::Cancelled) => return Err(e.to_string()),
             Err(e) => {
                 // Leave no half-updated pipeline behind.
                 self.pipeline = None;
@@ -230,16 +235,18 @@ pub struct Done {
 /// The background solver.
 pub struct Solver {
     #[cfg(not(target_arch = "wasm32"))]
-    jobs: std::sync::mpsc::Sender<(u64, Scenario)>,
+    jobs: std::sync::mpsc::Sender<(u64, Scenario, Progress)>,
     #[cfg(not(target_arch = "wasm32"))]
     done: std::sync::mpsc::Receiver<Done>,
     #[cfg(target_arch = "wasm32")]
     core: SolveCore,
     #[cfg(target_arch = "wasm32")]
-    queued: Option<(u64, Scenario)>,
+    queued: Option<(u64, Scenario, Progress)>,
     next_id: u64,
     /// The job whose result is awaited (None: idle).
     pub pending: Option<(u64, Instant)>,
+    /// Progress of the awaited job.
+    progress: Option<Progress>,
 }
 
 impl Default for Solver {
@@ -252,7 +259,7 @@ impl Solver {
     /// Start the worker (native) or prepare the inline solver (browser).
     #[cfg(not(target_arch = "wasm32"))]
     pub fn new() -> Self {
-        let (jobs, job_rx) = std::sync::mpsc::channel::<(u64, Scenario)>();
+        let (jobs, job_rx) = std::sync::mpsc::channel::<(u64, Scenario, Progress)>();
         let (done_tx, done) = std::sync::mpsc::channel::<Done>();
         std::thread::Builder::new()
             .name("shoulderlab-solver".into())
@@ -263,8 +270,13 @@ impl Solver {
                     while let Ok(newer) = job_rx.try_recv() {
                         job = newer;
                     }
-                    let result = core.solve(&job.1);
-                    if done_tx.send(Done { id: job.0, result }).is_err() {
+                    let (id, scenario, progress) = job;
+                    if progress.is_cancelled() {
+                        continue;
+                    }
+                    let result = core.solve(&scenario, &progress);
+                    // A cancelled job's answer is not wanted (a newer job is queued).
+                    if !progress.is_cancelled() && done_tx.send(Done { id, result }).is_err() {
                         break;
                     }
                 }
@@ -275,6 +287,7 @@ impl Solver {
             done,
             next_id: 0,
             pending: None,
+            progress: None,
         }
     }
 
@@ -286,31 +299,48 @@ impl Solver {
             queued: None,
             next_id: 0,
             pending: None,
+            progress: None,
         }
     }
 
-    /// Ask for a scenario to be solved; any earlier request is superseded.
+    /// Ask for a scenario to be solved; any earlier request is superseded, and a solve in
+    /// flight is cancelled at its next frame.
     pub fn request(&mut self, scenario: Scenario) -> u64 {
         self.next_id += 1;
         let id = self.next_id;
+        if let Some(old) = self.progress.take() {
+            old.cancel();
+        }
+        let progress = Progress::new();
+        self.progress = Some(progress.clone());
         #[cfg(not(target_arch = "wasm32"))]
         {
-            let _ = self.jobs.send((id, scenario));
+            let _ = self.jobs.send((id, scenario, progress));
         }
         #[cfg(target_arch = "wasm32")]
         {
-            self.queued = Some((id, scenario));
+            self.queued = Some((id, scenario, progress));
         }
         self.pending = Some((id, Instant::now()));
         id
+    }
+
+    /// (frames solved, frames to solve) of the awaited job; None when idle or before its
+    /// solve stage starts.
+    pub fn progress(&self) -> Option<(usize, usize)> {
+        self.pending?;
+        self.progress
+            .as_ref()
+            .map(Progress::frames)
+            .filter(|&(_, total)| total > 0)
     }
 
     /// The newest finished result, if the awaited job is done (stale results are dropped).
     pub fn poll(&mut self) -> Option<Done> {
         #[cfg(target_arch = "wasm32")]
         {
-            if let Some((id, s)) = self.queued.take() {
-                let result = self.core.solve(&s);
+            if let Some((id, s, progress)) = self.queued.take() {
+                let result = self.core.solve(&s, &progress);
                 if self.pending.is_some_and(|(p, _)| p == id) {
                     self.pending = None;
                 }
