@@ -7,8 +7,8 @@ mod support;
 
 use nalgebra::{DMatrix, DVector};
 use shoulderlab::solve::{
-    check_kkt, check_kkt_at, solve, solve_reference, ForceProblem, Objective, SolveError,
-    SolveStatus,
+    check_kkt, check_kkt_at, solve, solve_reference, FastSolver, ForceProblem, Objective,
+    SolveError, SolveOptions, SolveStatus, SolverKind,
 };
 use support::{shoulder_shaped, small_problem};
 
@@ -49,16 +49,30 @@ fn two_muscle_cubic_matches_closed_form() {
         let f1 = k * a1.powf(1.5) * r1.sqrt();
         let f2 = k * a2.powf(1.5) * r2.sqrt();
         let theta = tau.powi(3) / (sum * sum);
-        let s = solve(&problem).expect("valid problem");
-        assert_eq!(s.status, SolveStatus::Solved);
-        assert!(rel_diff(s.x[0], f1) < 1e-8, "f1 {} vs {f1}", s.x[0]);
-        assert!(rel_diff(s.x[1], f2) < 1e-8, "f2 {} vs {f2}", s.x[1]);
-        assert!(
-            rel_diff(s.objective, theta) < 1e-8,
-            "Θ {} vs {theta}",
-            s.objective
-        );
-        assert!(check_kkt(&problem, &s, 1e-8).expect("valid").passed);
+        // Clarabel (the reference) and the fast solver, each checked against the closed form.
+        let clarabel = solve(&problem).expect("valid problem");
+        let fast = FastSolver::new()
+            .solve(&problem, &SolveOptions::fast())
+            .expect("valid problem");
+        for (s, kind) in [(clarabel, SolverKind::Clarabel), (fast, SolverKind::Fast)] {
+            assert_eq!((s.status, s.solver), (SolveStatus::Solved, kind));
+            assert!(
+                rel_diff(s.x[0], f1) < 1e-8,
+                "{kind:?} f1 {} vs {f1}",
+                s.x[0]
+            );
+            assert!(
+                rel_diff(s.x[1], f2) < 1e-8,
+                "{kind:?} f2 {} vs {f2}",
+                s.x[1]
+            );
+            assert!(
+                rel_diff(s.objective, theta) < 1e-8,
+                "{kind:?} Θ {} vs {theta}",
+                s.objective
+            );
+            assert!(check_kkt(&problem, &s, 1e-8).expect("valid").passed);
+        }
     }
 }
 

@@ -1572,51 +1572,6 @@ mod tests {
         (a - b).abs() / a.abs().max(b.abs()).max(1e-300)
     }
 
-    /// Two muscles (PCSA a_i [cm²], moment arms r_i [m]) balance τ:
-    /// min Σ (f_i / a_i)³ s.t. Σ r_i f_i = τ has f_i = k a_i^{3/2} r_i^{1/2},
-    /// k = τ / Σ (a_j r_j)^{3/2}, Θ = τ³ / (Σ (a_j r_j)^{3/2})² (tests/solve.rs derives it).
-    #[test]
-    fn two_muscle_cubic_matches_closed_form() {
-        for &(a1, a2, r1, r2, tau) in &[
-            (4.0, 9.0, 0.02, 0.05, 10.0),
-            (1.0, 25.0, 0.04, 0.01, 3.0),
-            (2.5, 18.0, 0.015, 0.045, 0.5),
-        ] {
-            let p = ForceProblem {
-                a: DMatrix::from_row_slice(1, 2, &[r1, r2]),
-                b: DVector::from_vec(vec![tau]),
-                lower: vec![0.0, 0.0],
-                upper: vec![88.0 * a1, 88.0 * a2],
-                objective: Objective::CubicStress {
-                    weights: vec![(0, 1.0 / a1), (1, 1.0 / a2)],
-                },
-            };
-            let sum: f64 = [(a1, r1), (a2, r2)]
-                .iter()
-                .map(|(a, r)| (a * r as &f64).powf(1.5))
-                .sum();
-            let k = tau / sum;
-            let s = FastSolver::new()
-                .solve(&p, &SolveOptions::fast())
-                .expect("valid");
-            assert_eq!(
-                (s.status, s.solver),
-                (SolveStatus::Solved, SolverKind::Fast)
-            );
-            assert!(
-                rel(s.x[0], k * a1.powf(1.5) * r1.sqrt()) < 1e-9,
-                "{:?}",
-                s.x
-            );
-            assert!(
-                rel(s.x[1], k * a2.powf(1.5) * r2.sqrt()) < 1e-9,
-                "{:?}",
-                s.x
-            );
-            assert!(rel(s.objective, tau.powi(3) / (sum * sum)) < 1e-9);
-        }
-    }
-
     /// min Σ (f_i / a_i)² s.t. Σ r_i f_i = τ: f_i = τ a_i² r_i / Σ a_j² r_j² (Lagrange), plus a
     /// free unpenalised unknown that only one other row constrains (eliminated by the QR).
     #[test]
