@@ -55,22 +55,28 @@ fn default_screen_and_theta_change() {
     assert!(h.query_all_by_label_contains("Play").count() > 0);
     h.snapshot("app_default");
 
-    // Drag the ϑ slider with the mouse to its left end (0.4): the trial re-solves (the
-    // solves requested on the way are cancelled by the next) and the forces change.
+    // Drag the ϑ slider with the mouse from its handle (ϑ = 1.0, the right end) past its left
+    // end (0.4) in one move, so that exactly one re-solve is asked for and the ghost is the
+    // ϑ = 1.0 result (each intermediate position would re-solve, and which of those finished
+    // would depend on the machine's speed). The forces change.
     let before = forces(h.state());
     let rail = h
         .get_by_role_and_label(Role::Slider, "stability multiplier θ")
         .rect();
-    h.hover_at(rail.center());
+    let handle = egui::pos2(rail.right() - 1.0, rail.center().y);
+    h.hover_at(handle);
     h.run_steps(2);
-    h.drag_at(rail.center());
+    h.drag_at(handle);
     h.run_steps(2);
-    for k in 1..=8 {
-        let x = rail.center().x - (rail.width() * 0.7) * k as f32 / 8.0;
-        h.hover_at(egui::pos2(x, rail.center().y));
-        h.run_steps(2);
-    }
-    h.drop_at(egui::pos2(rail.left() - 20.0, rail.center().y));
+    assert_eq!(
+        h.state().settings.scenario.theta,
+        1.0,
+        "pressed on the handle"
+    );
+    let past_left = egui::pos2(rail.left() - 20.0, rail.center().y);
+    h.hover_at(past_left);
+    h.run_steps(2);
+    h.drop_at(past_left);
     h.run_steps(2);
     assert_eq!(h.state().settings.scenario.theta, 0.4, "the slider moved");
     assert!(h.state_mut().wait_for_solve(SOLVE));
