@@ -509,24 +509,45 @@ pub fn load_motion_file(
     map: &LandmarkMap,
     max_gap_frames: usize,
 ) -> Result<LoadedMotion, MotionError> {
-    let ext = path
+    let name = path.display().to_string();
+    // Refuse an unknown type before reading a possibly large file.
+    motion_file_kind(&name)?;
+    load_motion_bytes(&name, &read_bytes(path)?, map, max_gap_frames)
+}
+
+/// The motion file type from a file name's extension (`trc`, `c3d` or `csv`, any case).
+fn motion_file_kind(name: &str) -> Result<&'static str, MotionError> {
+    let ext = std::path::Path::new(name)
         .extension()
         .and_then(|e| e.to_str())
         .map(str::to_ascii_lowercase)
         .unwrap_or_default();
-    let (mut data, unit_note) = match ext.as_str() {
-        "trc" => (trc::read_trc(path)?, None),
-        "c3d" => (c3d::read_c3d(path)?, None),
-        "csv" => {
-            let c = csv::read_csv(path)?;
+    match ext.as_str() {
+        "trc" => Ok("trc"),
+        "c3d" => Ok("c3d"),
+        "csv" => Ok("csv"),
+        _ => Err(MotionError::Invalid {
+            file: name.to_string(),
+            message: "unknown motion file type: use .trc, .c3d or .csv".into(),
+        }),
+    }
+}
+
+/// [`load_motion_file`] for a file already in memory (the browser's file picker): `name` gives
+/// the type by its extension and names the file in messages.
+pub fn load_motion_bytes(
+    name: &str,
+    bytes: &[u8],
+    map: &LandmarkMap,
+    max_gap_frames: usize,
+) -> Result<LoadedMotion, MotionError> {
+    let (mut data, unit_note) = match motion_file_kind(name)? {
+        "trc" => (trc::parse_trc_bytes(bytes, name)?, None),
+        "c3d" => (c3d::parse_c3d_bytes(bytes, name)?, None),
+        _ => {
+            let c = csv::parse_csv_bytes(bytes, name)?;
             let note = format!("length unit {:?} ({:?})", c.unit, c.unit_source);
             (c.data, Some(note))
-        }
-        _ => {
-            return Err(MotionError::Invalid {
-                file: path.display().to_string(),
-                message: "unknown motion file type: use .trc, .c3d or .csv".into(),
-            })
         }
     };
     let gaps = fill_gaps(&mut data, max_gap_frames)?;

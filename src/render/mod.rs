@@ -662,6 +662,23 @@ impl Offscreen {
         width: u32,
         height: u32,
     ) -> Result<RgbaImage, RenderError> {
+        let pending = self.start_render(scene, width, height)?;
+        self.gpu
+            .device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        self.finish_render(&pending)?
+            .ok_or_else(|| RenderError::Readback("the GPU did not map the image".into()))
+    }
+
+    /// Render `scene` and start reading it back without waiting: where nothing may block (the
+    /// browser), call [`Offscreen::finish_render`] on later frames until it gives the image.
+    pub fn start_render(
+        &mut self,
+        scene: &Scene,
+        width: u32,
+        height: u32,
+    ) -> Result<PendingImage, RenderError> {
         self.targets(width, height)?;
         let Self {
             gpu,
@@ -705,17 +722,45 @@ impl Offscreen {
             },
         );
         gpu.queue.submit([encoder.finish()]);
-        let slice = t.readback.slice(..);
-        let (tx, rx) = std::sync::mpsc::channel();
-        slice.map_async(wgpu::MapMode::Read, move |r| {
-            let _ = tx.send(r);
-        });
-        gpu.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
-        rx.recv()
+        let mapped = std::sync::Arc::new(std::sync::Mutex::new(None));
+        let done = mapped.clone();
+        t.readback
+            .slice(..)
+            .map_async(wgpu::MapMode::Read, move |r| {
+                if let Ok(mut d) = done.lock() {
+                    *d = Some(r.map_err(|e| e.to_string()));
+                }
+            });
+        Ok(PendingImage {
+            mapped,
+            width,
+            height,
+            scene: annotate.then(|| scene.clone()),
+        })
+    }
+
+    /// The image of a [`Offscreen::start_render`] once the GPU has mapped it (None: not yet).
+    pub fn finish_render(
+        &mut self,
+        pending: &PendingImage,
+    ) -> Result<Option<RgbaImage>, RenderError> {
+        let state = pending
+            .mapped
+            .lock()
             .map_err(|e| RenderError::Readback(e.to_string()))?
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
+            .clone();
+        match state {
+            None => return Ok(None),
+            Some(Err(e)) => return Err(RenderError::Readback(e)),
+            Some(Ok(())) => {}
+        }
+        let (width, height) = (pending.width, pending.height);
+        let t = self
+            .targets
+            .as_ref()
+            .filter(|t| t.width == width && t.height == height)
+            .ok_or_else(|| RenderError::Readback("the render targets changed".into()))?;
+        let slice = t.readback.slice(..);
         let mut pixels = Vec::with_capacity((width * height * 4) as usize);
         {
             let data = slice
@@ -731,9 +776,19 @@ impl Offscreen {
             height,
             pixels,
         };
-        if *annotate {
+        if let Some(scene) = &pending.scene {
             overlay::annotate(&mut image, scene);
         }
-        Ok(image)
+        Ok(Some(image))
     }
+}
+
+/// An offscreen image on its way back from the GPU ([`Offscreen::start_render`]).
+pub struct PendingImage {
+    /// Set by the GPU's map callback: Ok once mapped, or why mapping failed.
+    mapped: std::sync::Arc<std::sync::Mutex<Option<Result<(), String>>>>,
+    width: u32,
+    height: u32,
+    /// The scene, when the image is to be annotated.
+    scene: Option<Scene>,
 }
