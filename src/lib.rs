@@ -22,7 +22,8 @@
 //! fitting, MODEL.md §6), [`analysis`] (hold window, reach end, on/off concordance, correlation
 //! with EMG, MODEL.md §7), [`report`] and [`svg`] (output), [`scene`] (what to draw: items,
 //! camera, colours; CPU only), [`shaders`] (the WGSL sources) and, with the `gui` feature,
-//! `render` (wgpu: pipelines, offscreen render and readback).
+//! `render` (wgpu: pipelines, offscreen render and readback); in the browser build, `web` (the
+//! wasm entry point, `web/`).
 
 pub mod analysis;
 #[cfg(feature = "gui")]
@@ -42,3 +43,5 @@ pub mod solve;
 pub mod study;
 pub mod svg;
 pub mod textfile;
+#[cfg(all(target_arch = "wasm32", feature = "gui"))]
+pub mod web;

@@ -6,8 +6,11 @@
 //! In: a [`Scenario`] (the default, the last one remembered, or a motion file). Out: what the
 //! user sees, and exports (CSV, JSON, STO, PNG, image sequences).
 
+pub mod share;
 pub mod solver;
 pub mod viewport;
+#[cfg(target_arch = "wasm32")]
+pub mod web_io;
 
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -109,11 +112,18 @@ pub struct ShoulderApp {
     pub camera: Option<scene::OrbitCamera>,
     /// Show solve times in the status line (off for reproducible snapshots).
     pub show_timings: bool,
+    /// Where the 3D view was last drawn [points] (the browser build publishes it for its test).
+    pub viewport_rect: Option<egui::Rect>,
     gpu: Option<egui_wgpu::RenderState>,
     viewport: Option<viewport::Viewport>,
     last_scene: Option<Scene>,
     viewport_size: [f32; 2],
     last_frame_time: Option<f64>,
+    /// Browser build: the file picker and a PNG export waiting for the GPU.
+    #[cfg(target_arch = "wasm32")]
+    web: web_io::WebIo,
+    #[cfg(target_arch = "wasm32")]
+    png_export: Option<(Offscreen, crate::render::PendingImage)>,
 }
 
 impl ShoulderApp {
@@ -149,11 +159,16 @@ impl ShoulderApp {
             export_size: [1920, 1080],
             camera: None,
             show_timings: true,
+            viewport_rect: None,
             gpu,
             viewport,
             last_scene: None,
             viewport_size: [800.0, 450.0],
             last_frame_time: None,
+            #[cfg(target_arch = "wasm32")]
+            web: web_io::WebIo::new(),
+            #[cfg(target_arch = "wasm32")]
+            png_export: None,
         };
         app.resolve();
         app
@@ -244,8 +259,14 @@ impl ShoulderApp {
     /// and a bad one leaves the current trial as it was, with the error shown.
     pub fn open_motion_file(&mut self, path: &Path) {
         let map = crate::motion::landmarks::LandmarkMap::default();
-        match crate::motion::load_motion_file(path, &map, crate::motion::DEFAULT_MAX_GAP_FRAMES) {
-            Ok(_) => {
+        let loaded =
+            crate::motion::load_motion_file(path, &map, crate::motion::DEFAULT_MAX_GAP_FRAMES);
+        self.accept_motion_file(path, loaded.map(|_| ()));
+    }
+
+    fn accept_motion_file(&mut self, path: &Path, loaded: Result<(), crate::motion::MotionError>) {
+        match loaded {
+            Ok(()) => {
                 let mut s = self.settings.scenario.clone();
                 s.file = Some(path.to_path_buf());
                 self.set_scenario(s);
@@ -255,6 +276,71 @@ impl ShoulderApp {
                 self.error = Some(format!("cannot open the motion file: {e}"));
             }
         }
+    }
+
+    /// Browser build: open a motion file the page's picker read, through the same parser and
+    /// the same error path as [`ShoulderApp::open_motion_file`].
+    #[cfg(target_arch = "wasm32")]
+    pub fn open_motion_bytes(&mut self, name: &str, bytes: &[u8]) {
+        let map = crate::motion::landmarks::LandmarkMap::default();
+        let path = PathBuf::from(name);
+        let loaded = crate::motion::load_motion_bytes(
+            name,
+            bytes,
+            &map,
+            crate::motion::DEFAULT_MAX_GAP_FRAMES,
+        )
+        .map(|l| self.solver.add_memory_file(path.clone(), l.motion));
+        let same = self.settings.scenario.file.as_deref() == Some(path.as_path());
+        let ok = loaded.is_ok();
+        self.accept_motion_file(&path, loaded);
+        if ok && same {
+            // Same name, perhaps new contents: solve it again.
+            self.resolve();
+        }
+    }
+
+    /// Browser build: take the files the picker read, and a PNG export the GPU has finished.
+    #[cfg(target_arch = "wasm32")]
+    fn poll_web(&mut self, ctx: &egui::Context) {
+        for f in self.web.take_picked() {
+            match f.bytes {
+                Ok(bytes) => self.open_motion_bytes(&f.name, &bytes),
+                Err(e) => self.error = Some(format!("cannot open the motion file: {e}")),
+            }
+            ctx.request_repaint();
+        }
+        if let Some((mut off, pending)) = self.png_export.take() {
+            let _ = off.gpu.device.poll(wgpu::PollType::Poll);
+            match off.finish_render(&pending) {
+                Ok(Some(img)) => {
+                    self.status = match web_io::download("shoulderlab_view.png", "image/png", &img.to_png()) {
+                        Ok(()) => "downloaded shoulderlab_view.png".into(),
+                        Err(e) => format!("export failed: {e}"),
+                    };
+                }
+                Ok(None) => {
+                    self.png_export = Some((off, pending));
+                    ctx.request_repaint_after(Duration::from_millis(30));
+                }
+                Err(e) => self.status = format!("export failed: {e}"),
+            }
+        }
+    }
+
+    /// Browser build: render the view offscreen and download it once the GPU hands it back.
+    #[cfg(target_arch = "wasm32")]
+    fn start_png_download(&mut self, size: [u32; 2]) -> Result<(), String> {
+        let gpu = self.offscreen_gpu()?;
+        let scene = self
+            .scene(size[0] as f32 / size[1] as f32)
+            .ok_or("nothing solved yet")?;
+        let mut off = Offscreen::with_gpu(gpu, 1);
+        let pending = off
+            .start_render(&scene, size[0], size[1])
+            .map_err(|e| e.to_string())?;
+        self.png_export = Some((off, pending));
+        Ok(())
     }
 
     /// Frame index of the time cursor.
@@ -355,9 +441,22 @@ impl ShoulderApp {
 
     /// Write the current trial's frames CSV, summary JSON and forces STO into the export folder.
     pub fn export_tables(&mut self) -> Result<Vec<PathBuf>, String> {
-        let s = self.current.as_ref().ok_or("nothing solved yet")?;
+        let files = self.export_table_texts()?;
         let dir = self.settings.export_dir.clone();
         std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        let mut out = Vec::new();
+        for (name, text) in files {
+            let path = dir.join(name);
+            crate::textfile::write_atomic(&path, text.as_bytes())
+                .map_err(|e| format!("{}: {e}", path.display()))?;
+            out.push(path);
+        }
+        Ok(out)
+    }
+
+    /// The current trial's frames CSV, summary JSON and forces STO: (file name, contents).
+    pub fn export_table_texts(&self) -> Result<Vec<(&'static str, String)>, String> {
+        let s = self.current.as_ref().ok_or("nothing solved yet")?;
         let e = &s.evaluation;
         let json = serde_json::json!({
             "scenario": s.scenario,
@@ -374,14 +473,7 @@ impl ShoulderApp {
                 crate::study::forces_sto(e, "muscle_forces"),
             ),
         ];
-        let mut out = Vec::new();
-        for (name, text) in files {
-            let path = dir.join(name);
-            crate::textfile::write_atomic(&path, text.as_bytes())
-                .map_err(|e| format!("{}: {e}", path.display()))?;
-            out.push(path);
-        }
-        Ok(out)
+        Ok(files.into())
     }
 
     fn handle_keys(&mut self, ctx: &egui::Context) {
@@ -452,6 +544,8 @@ impl eframe::App for ShoulderApp {
         if self.solving() {
             ctx.request_repaint_after(Duration::from_millis(30));
         }
+        #[cfg(target_arch = "wasm32")]
+        self.poll_web(&ctx);
         self.handle_keys(&ctx);
         self.advance_playback(&ctx);
         self.ui_all(ui);
@@ -544,8 +638,16 @@ impl ShoulderApp {
         egui::MenuBar::new().ui(ui, |ui| {
             ui.menu_button("File", |ui| {
                 if ui.button("Open motion file…").clicked() {
-                    let dir = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("."));
-                    self.file_dialog = Some((dir, String::new()));
+                    #[cfg(not(target_arch = "wasm32"))]
+                    {
+                        let dir = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("."));
+                        self.file_dialog = Some((dir, String::new()));
+                    }
+                    // The browser's own picker; what it reads arrives in `poll_web`.
+                    #[cfg(target_arch = "wasm32")]
+                    if let Err(e) = self.web.open_picker() {
+                        self.error = Some(format!("cannot open the motion file: {e}"));
+                    }
                     ui.close();
                 }
                 if ui.button("Back to the synthesized reach").clicked() {
@@ -555,6 +657,9 @@ impl ShoulderApp {
                     ui.close();
                 }
                 ui.separator();
+                #[cfg(target_arch = "wasm32")]
+                self.ui_web_exports(ui);
+                #[cfg(not(target_arch = "wasm32"))]
                 ui.horizontal(|ui| {
                     let l = ui.label("Export folder");
                     let mut d = self.settings.export_dir.display().to_string();
@@ -562,6 +667,7 @@ impl ShoulderApp {
                         self.settings.export_dir = PathBuf::from(d);
                     }
                 });
+                #[cfg(not(target_arch = "wasm32"))]
                 if ui.button("Export CSV, JSON and STO").clicked() {
                     self.status = match self.export_tables() {
                         Ok(files) => format!(
@@ -573,12 +679,14 @@ impl ShoulderApp {
                     };
                     ui.close();
                 }
+                #[cfg(not(target_arch = "wasm32"))]
                 ui.horizontal(|ui| {
                     ui.label("Image size");
                     ui.add(egui::DragValue::new(&mut self.export_size[0]).range(16..=8192));
                     ui.label("×");
                     ui.add(egui::DragValue::new(&mut self.export_size[1]).range(16..=8192));
                 });
+                #[cfg(not(target_arch = "wasm32"))]
                 if ui.button("Export PNG of the view").clicked() {
                     let path = self.settings.export_dir.join("shoulderlab_view.png");
                     self.status = match self.export_png(&path, self.export_size) {
@@ -587,6 +695,7 @@ impl ShoulderApp {
                     };
                     ui.close();
                 }
+                #[cfg(not(target_arch = "wasm32"))]
                 if ui
                     .button("Export image sequence (one PNG per sample)")
                     .clicked()
@@ -632,6 +741,41 @@ impl ShoulderApp {
         });
         if let Some(e) = &self.error {
             ui.colored_label(Color32::from_rgb(190, 30, 30), format!("Warning: {e}"));
+        }
+    }
+
+    /// Browser build: exports leave as downloads (no folders, no image sequences).
+    #[cfg(target_arch = "wasm32")]
+    fn ui_web_exports(&mut self, ui: &mut egui::Ui) {
+        if ui.button("Download CSV, JSON and STO").clicked() {
+            self.status = match self.export_table_texts().and_then(|files| {
+                for (name, text) in &files {
+                    let mime = if name.ends_with(".json") {
+                        "application/json"
+                    } else {
+                        "text/plain"
+                    };
+                    web_io::download(name, mime, text.as_bytes())?;
+                }
+                Ok(files.len())
+            }) {
+                Ok(n) => format!("downloaded {n} files"),
+                Err(e) => format!("export failed: {e}"),
+            };
+            ui.close();
+        }
+        ui.horizontal(|ui| {
+            ui.label("Image size");
+            ui.add(egui::DragValue::new(&mut self.export_size[0]).range(16..=4096));
+            ui.label("×");
+            ui.add(egui::DragValue::new(&mut self.export_size[1]).range(16..=4096));
+        });
+        if ui.button("Download PNG of the view").clicked() {
+            self.status = match self.start_png_download(self.export_size) {
+                Ok(()) => "rendering the PNG…".into(),
+                Err(e) => format!("export failed: {e}"),
+            };
+            ui.close();
         }
     }
 
@@ -869,6 +1013,7 @@ impl ShoulderApp {
         let px = [(size.x * ppp).round() as u32, (size.y * ppp).round() as u32];
         let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
         self.viewport_size = [px[0] as f32, px[1] as f32];
+        self.viewport_rect = Some(rect);
         let Some(scene) = self.scene(size.x / size.y) else {
             ui.put(rect, egui::Label::new("solving…"));
             return;

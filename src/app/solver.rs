@@ -9,7 +9,12 @@
 
 use std::path::PathBuf;
 use std::sync::Arc;
-use std::time::{Duration, Instant};
+use std::time::Duration;
+// std's clock panics in the browser; web-time is the same API on the page's clock.
+#[cfg(not(target_arch = "wasm32"))]
+use std::time::Instant;
+#[cfg(target_arch = "wasm32")]
+use web_time::Instant;
 
 use crate::model::asset::ModelAsset;
 use crate::model::geometry::Model;
@@ -138,6 +143,10 @@ pub struct Solved {
 pub struct SolveCore {
     pipeline: Option<Pipeline>,
     model: Option<(Subject, AlphaCForm, Arc<Model>, Arc<BoneMeshes>)>,
+    /// Motion files opened in the browser (no file system): a scenario naming one of these
+    /// paths solves the motion read from it.
+    #[cfg(target_arch = "wasm32")]
+    memory_files: Vec<(PathBuf, crate::motion::Motion)>,
 }
 
 impl Default for SolveCore {
@@ -152,13 +161,22 @@ impl SolveCore {
         Self {
             pipeline: None,
             model: None,
+            #[cfg(target_arch = "wasm32")]
+            memory_files: Vec::new(),
         }
     }
 
     /// Evaluate a scenario, re-using cached stages where the pipeline allows.
     pub fn solve(&mut self, scenario: &Scenario) -> Result<Solved, String> {
         let started = Instant::now();
-        let trial = scenario.trial();
+        #[allow(unused_mut)]
+        let mut trial = scenario.trial();
+        #[cfg(target_arch = "wasm32")]
+        if let MotionSource::File { path, .. } = &trial.source {
+            if let Some((_, m)) = self.memory_files.iter().find(|(p, _)| p == path) {
+                trial.source = MotionSource::Motion(m.clone());
+            }
+        }
         let reuse = self.pipeline.as_ref().is_some_and(|p| {
             let t = p.trial();
             t.subject == trial.subject && t.alpha_c == trial.alpha_c && t.dynamic == trial.dynamic
@@ -235,8 +253,9 @@ pub struct Solver {
     done: std::sync::mpsc::Receiver<Done>,
     #[cfg(target_arch = "wasm32")]
     core: SolveCore,
+    /// The request waiting for the inline solve, and whether a frame has been shown since.
     #[cfg(target_arch = "wasm32")]
-    queued: Option<(u64, Scenario)>,
+    queued: Option<(u64, Scenario, bool)>,
     next_id: u64,
     /// The job whose result is awaited (None: idle).
     pub pending: Option<(u64, Instant)>,
@@ -299,7 +318,7 @@ impl Solver {
         }
         #[cfg(target_arch = "wasm32")]
         {
-            self.queued = Some((id, scenario));
+            self.queued = Some((id, scenario, false));
         }
         self.pending = Some((id, Instant::now()));
         id
@@ -309,14 +328,17 @@ impl Solver {
     pub fn poll(&mut self) -> Option<Done> {
         #[cfg(target_arch = "wasm32")]
         {
-            if let Some((id, s)) = self.queued.take() {
-                let result = self.core.solve(&s);
-                if self.pending.is_some_and(|(p, _)| p == id) {
-                    self.pending = None;
+            // The solve blocks the page's only thread: run it one frame after the request, so
+            // that the frame before shows "solving…", and not while a slider is still moving
+            // (each change requests anew and so waits another frame).
+            match &mut self.queued {
+                Some((_, _, seen)) if !*seen => {
+                    *seen = true;
+                    None
                 }
-                return Some(Done { id, result });
+                Some(_) => self.run_queued(),
+                None => None,
             }
-            None
         }
         #[cfg(not(target_arch = "wasm32"))]
         {
@@ -355,7 +377,25 @@ impl Solver {
         #[cfg(target_arch = "wasm32")]
         {
             let _ = timeout;
-            self.poll()
+            self.run_queued()
         }
+    }
+
+    /// Solve the queued request now (browser).
+    #[cfg(target_arch = "wasm32")]
+    fn run_queued(&mut self) -> Option<Done> {
+        let (id, s, _) = self.queued.take()?;
+        let result = self.core.solve(&s);
+        if self.pending.is_some_and(|(p, _)| p == id) {
+            self.pending = None;
+        }
+        Some(Done { id, result })
+    }
+
+    /// Keep a motion file read in the browser, so that scenarios naming `path` solve it.
+    #[cfg(target_arch = "wasm32")]
+    pub fn add_memory_file(&mut self, path: PathBuf, motion: crate::motion::Motion) {
+        self.core.memory_files.retain(|(p, _)| *p != path);
+        self.core.memory_files.push((path, motion));
     }
 }

@@ -1,0 +1,250 @@
+//! A scenario as a shareable link: the URL fragment of the browser build
+//! (`#subject=male-mean&az=0&el=35&dist=85&load=25&theta=1`), so that a teacher can send the
+//! exact trial. Read when the page loads or its fragment changes, written as the user edits.
+//!
+//! In: a [`Scenario`] or a fragment (with or without the leading `#`). Out: the other, or an
+//! error naming the field, the text and the accepted range. Keys:
+//! - `subject`: a preset name ([`Subject::PRESETS`]); `sex` (`male`/`female`), `stature` [m],
+//!   `mass` [kg], `strength` [N·m] edit it and are written only where they differ from it;
+//! - `az`, `el` [deg], `dist` [% of maximum reach]: the reach target;
+//! - `load` [% of strength] or `loadkg` [kg]: the hand load;
+//! - `theta`: the stability multiplier ϑ.
+//!
+//! The ranges are the app's sliders, so that a link gives only what the panel can show. A motion
+//! file cannot travel in a link: the fragment describes the synthesized reach.
+
+use crate::model::subject::{Sex, Subject};
+
+use super::solver::{LoadInput, Scenario};
+
+/// Accepted range of each numeric key (the app's sliders).
+const RANGES: [(&str, f64, f64, &str); 9] = [
+    ("az", -45.0, 135.0, "°"),
+    ("el", -30.0, 90.0, "°"),
+    ("dist", 30.0, 100.0, "% of reach"),
+    ("load", 0.0, 60.0, "% of strength"),
+    ("loadkg", 0.0, 15.0, "kg"),
+    ("theta", 0.4, 1.0, ""),
+    ("stature", 1.4, 2.1, "m"),
+    ("mass", 40.0, 150.0, "kg"),
+    ("strength", 20.0, 150.0, "N·m"),
+];
+
+/// The fragment for `s` (no leading `#`).
+pub fn scenario_to_fragment(s: &Scenario) -> String {
+    let mut parts: Vec<(&str, String)> = vec![("subject", escape(&s.subject.name))];
+    let preset = Subject::preset(&s.subject.name);
+    let differs = |f: fn(&Subject) -> f64| preset.as_ref().is_none_or(|p| f(p) != f(&s.subject));
+    if preset.as_ref().is_none_or(|p| p.sex != s.subject.sex) {
+        let sex = match s.subject.sex {
+            Sex::Male => "male",
+            Sex::Female => "female",
+        };
+        parts.push(("sex", sex.into()));
+    }
+    if differs(|p| p.stature_m) {
+        parts.push(("stature", number(s.subject.stature_m)));
+    }
+    if differs(|p| p.mass_kg) {
+        parts.push(("mass", number(s.subject.mass_kg)));
+    }
+    if differs(|p| p.strength_nm) {
+        parts.push(("strength", number(s.subject.strength_nm)));
+    }
+    parts.push(("az", number(s.azimuth_deg)));
+    parts.push(("el", number(s.elevation_deg)));
+    parts.push(("dist", number(s.distance_pct)));
+    match s.load {
+        LoadInput::Percent(p) => parts.push(("load", number(p))),
+        LoadInput::Kg(kg) => parts.push(("loadkg", number(kg))),
+    }
+    parts.push(("theta", number(s.theta)));
+    parts
+        .iter()
+        .map(|(k, v)| format!("{k}={v}"))
+        .collect::<Vec<_>>()
+        .join("&")
+}
+
+/// `base` with the fields the fragment gives (the rest kept; a motion file dropped, as the link
+/// describes the synthesized reach). An empty fragment gives `base` unchanged.
+pub fn apply_fragment(base: &Scenario, fragment: &str) -> Result<Scenario, String> {
+    let fragment = fragment.strip_prefix('#').unwrap_or(fragment).trim();
+    if fragment.is_empty() {
+        return Ok(base.clone());
+    }
+    let mut pairs = Vec::new();
+    for part in fragment.split('&').filter(|p| !p.is_empty()) {
+        let (k, v) = part.split_once('=').ok_or_else(|| {
+            format!("link: `{}` is not key=value", unescape(part))
+        })?;
+        pairs.push((unescape(k), unescape(v)));
+    }
+    let mut s = base.clone();
+    s.file = None;
+    // The subject first: the other keys edit it.
+    if let Some((_, name)) = pairs.iter().find(|(k, _)| k == "subject") {
+        s.subject = Subject::preset(name).ok_or_else(|| {
+            format!(
+                "link: subject `{name}` is not a preset; use one of {}",
+                Subject::PRESETS.join(", ")
+            )
+        })?;
+    }
+    for (k, v) in &pairs {
+        match k.as_str() {
+            "subject" => {}
+            "sex" => {
+                s.subject.sex = match v.as_str() {
+                    "male" => Sex::Male,
+                    "female" => Sex::Female,
+                    _ => return Err(format!("link: sex `{v}` is not `male` or `female`")),
+                }
+            }
+            key => {
+                let x = parse(key, v)?;
+                match key {
+                    "az" => s.azimuth_deg = x,
+                    "el" => s.elevation_deg = x,
+                    "dist" => s.distance_pct = x,
+                    "load" => s.load = LoadInput::Percent(x),
+                    "loadkg" => s.load = LoadInput::Kg(x),
+                    "theta" => s.theta = x,
+                    "stature" => s.subject.stature_m = x,
+                    "mass" => s.subject.mass_kg = x,
+                    _ => s.subject.strength_nm = x,
+                }
+            }
+        }
+    }
+    Ok(s)
+}
+
+/// A numeric key's value, checked against its range.
+fn parse(key: &str, text: &str) -> Result<f64, String> {
+    let Some((_, lo, hi, unit)) = RANGES.iter().find(|r| r.0 == key) else {
+        let known: Vec<&str> = ["subject", "sex"]
+            .into_iter()
+            .chain(RANGES.iter().map(|r| r.0))
+            .collect();
+        return Err(format!(
+            "link: unknown key `{key}`; the keys are {}",
+            known.join(", ")
+        ));
+    };
+    let x: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("link: {key} = `{text}` is not a number"))?;
+    if !(x.is_finite() && (*lo..=*hi).contains(&x)) {
+        return Err(format!(
+            "link: {key} = {text} is outside {lo} to {hi}{}",
+            if unit.is_empty() {
+                String::new()
+            } else {
+                format!(" {unit}")
+            }
+        ));
+    }
+    Ok(x)
+}
+
+/// Shortest text that reads back as the same number.
+fn number(x: f64) -> String {
+    format!("{x}")
+}
+
+/// Percent-encode what is not safe in a fragment value.
+fn escape(text: &str) -> String {
+    let mut out = String::new();
+    for b in text.bytes() {
+        if b.is_ascii_alphanumeric() || b"-_.~".contains(&b) {
+            out.push(b as char);
+        } else {
+            out.push_str(&format!("%{b:02X}"));
+        }
+    }
+    out
+}
+
+/// Undo percent-encoding (invalid escapes are kept as they are).
+fn unescape(text: &str) -> String {
+    let bytes = text.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        let hex = |c: u8| (c as char).to_digit(16);
+        if bytes[i] == b'%' && i + 2 < bytes.len() {
+            if let (Some(h), Some(l)) = (hex(bytes[i + 1]), hex(bytes[i + 2])) {
+                out.push((h * 16 + l) as u8);
+                i += 3;
+                continue;
+            }
+        }
+        out.push(if bytes[i] == b'+' { b' ' } else { bytes[i] });
+        i += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_default_scenario_reads_back_from_its_fragment() {
+        let s = Scenario::default();
+        let f = scenario_to_fragment(&s);
+        assert_eq!(f, "subject=male-mean&az=0&el=35&dist=85&load=25&theta=1");
+        assert_eq!(apply_fragment(&Scenario::default(), &f), Ok(s));
+    }
+
+    #[test]
+    fn an_edited_subject_and_a_load_in_kg_round_trip() {
+        let mut s = Scenario::default();
+        s.subject = Subject::preset("female-5th").expect("preset");
+        s.subject.mass_kg = 51.5;
+        s.subject.sex = Sex::Male;
+        s.load = LoadInput::Kg(2.25);
+        s.theta = 0.45;
+        s.azimuth_deg = -12.5;
+        let f = scenario_to_fragment(&s);
+        assert!(f.contains("sex=male") && f.contains("mass=51.5") && f.contains("loadkg=2.25"));
+        assert!(!f.contains("stature"), "unchanged preset fields stay out: {f}");
+        let back = apply_fragment(&Scenario::default(), &format!("#{f}")).expect("parses");
+        assert_eq!(back, s);
+    }
+
+    #[test]
+    fn a_partial_link_changes_only_its_keys_and_drops_a_motion_file() {
+        let mut base = Scenario::default();
+        base.file = Some("trial.trc".into());
+        let s = apply_fragment(&base, "#theta=0.4").expect("parses");
+        assert_eq!(s.theta, 0.4);
+        assert_eq!(s.file, None);
+        assert_eq!(s.subject, base.subject);
+        assert_eq!(s.load, base.load);
+        assert_eq!(apply_fragment(&base, "#"), Ok(base.clone()));
+    }
+
+    #[test]
+    fn bad_links_name_the_key_and_the_value() {
+        let base = Scenario::default();
+        let err = |f: &str| apply_fragment(&base, f).expect_err(f);
+        assert!(err("theta=abc").contains("theta = `abc` is not a number"));
+        assert!(err("theta=2").contains("theta = 2 is outside 0.4 to 1"));
+        assert!(err("load=NaN").contains("load"));
+        assert!(err("el=95").contains("-30 to 90 °"));
+        assert!(err("subject=giant").contains("`giant` is not a preset"));
+        assert!(err("speed=3").contains("unknown key `speed`"));
+        assert!(err("theta").contains("`theta` is not key=value"));
+        assert!(err("sex=x").contains("sex `x`"));
+    }
+
+    #[test]
+    fn escaping_round_trips() {
+        assert_eq!(unescape(&escape("a b&c=d%é")), "a b&c=d%é");
+        assert_eq!(unescape("100%"), "100%");
+        assert_eq!(unescape("%4"), "%4");
+    }
+}

@@ -1,0 +1,160 @@
+//! Files in and out of the browser build (wasm only): the page's file picker feeds picked
+//! motion files to the app, and exports leave as downloads.
+//!
+//! In: the `<input type="file" id="motion-file">` of `web/index.html` (made here if the page
+//! has none); its files are read asynchronously and wait in an inbox that the app empties once
+//! per frame. Out: a download (a Blob behind a temporary object URL and an `<a download>`).
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+
+/// Id of the file input element.
+pub const FILE_INPUT_ID: &str = "motion-file";
+
+/// A file the user picked: its name and its bytes, or why they could not be read.
+pub struct PickedFile {
+    /// File name as the browser gives it (no folder).
+    pub name: String,
+    /// Contents, or the browser's error.
+    pub bytes: Result<Vec<u8>, String>,
+}
+
+/// The page's file input and what it has delivered.
+pub struct WebIo {
+    input: Option<web_sys::HtmlInputElement>,
+    inbox: Rc<RefCell<Vec<PickedFile>>>,
+}
+
+fn js_error(e: &JsValue) -> String {
+    e.as_string()
+        .or_else(|| {
+            e.dyn_ref::<js_sys::Error>()
+                .map(|e| String::from(e.message()))
+        })
+        .unwrap_or_else(|| format!("{e:?}"))
+}
+
+impl WebIo {
+    /// Find (or make) the file input and listen to it. Without a document (a worker) there is
+    /// no picker, and [`WebIo::open_picker`] says so.
+    pub fn new() -> Self {
+        let inbox: Rc<RefCell<Vec<PickedFile>>> = Rc::default();
+        let input = Self::attach(&inbox).map_err(|e| log::warn!("no file input: {e}")).ok();
+        Self { input, inbox }
+    }
+
+    fn attach(inbox: &Rc<RefCell<Vec<PickedFile>>>) -> Result<web_sys::HtmlInputElement, String> {
+        let document = web_sys::window()
+            .and_then(|w| w.document())
+            .ok_or("the page has no document")?;
+        let input: web_sys::HtmlInputElement = match document.get_element_by_id(FILE_INPUT_ID) {
+            Some(e) => e
+                .dyn_into()
+                .map_err(|_| format!("#{FILE_INPUT_ID} is not an <input>"))?,
+            None => {
+                let e: web_sys::HtmlInputElement = document
+                    .create_element("input")
+                    .map_err(|e| js_error(&e))?
+                    .dyn_into()
+                    .map_err(|_| "cannot make an <input>".to_string())?;
+                e.set_id(FILE_INPUT_ID);
+                e.set_hidden(true);
+                document
+                    .body()
+                    .ok_or("the page has no body")?
+                    .append_child(&e)
+                    .map_err(|e| js_error(&e))?;
+                e
+            }
+        };
+        input.set_type("file");
+        input.set_accept(".trc,.c3d,.csv");
+        let inbox = inbox.clone();
+        let target = input.clone();
+        let on_change = Closure::<dyn FnMut()>::new(move || {
+            let Some(files) = target.files() else {
+                return;
+            };
+            for i in 0..files.length() {
+                let Some(file) = files.get(i) else {
+                    continue;
+                };
+                let inbox = inbox.clone();
+                wasm_bindgen_futures::spawn_local(async move {
+                    let name = file.name();
+                    let bytes = wasm_bindgen_futures::JsFuture::from(file.array_buffer())
+                        .await
+                        .map(|buf| js_sys::Uint8Array::new(&buf).to_vec())
+                        .map_err(|e| format!("the browser could not read {name}: {}", js_error(&e)));
+                    inbox.borrow_mut().push(PickedFile { name, bytes });
+                });
+            }
+            // Picking the same file again must fire `change` again.
+            target.set_value("");
+        });
+        input
+            .add_event_listener_with_callback("change", on_change.as_ref().unchecked_ref())
+            .map_err(|e| js_error(&e))?;
+        // The listener lives as long as the page.
+        on_change.forget();
+        Ok(input)
+    }
+
+    /// Open the browser's file picker (it answers later, through [`WebIo::take_picked`]).
+    pub fn open_picker(&self) -> Result<(), String> {
+        match &self.input {
+            Some(i) => {
+                i.click();
+                Ok(())
+            }
+            None => Err("this page has no file input".into()),
+        }
+    }
+
+    /// The files read since the last call, in the order they arrived.
+    pub fn take_picked(&self) -> Vec<PickedFile> {
+        std::mem::take(&mut *self.inbox.borrow_mut())
+    }
+}
+
+impl Default for WebIo {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// Offer `bytes` as a download named `name` of type `mime`.
+pub fn download(name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
+    let window = web_sys::window().ok_or("no window")?;
+    let document = window.document().ok_or("no document")?;
+    let parts = js_sys::Array::new();
+    parts.push(&js_sys::Uint8Array::from(bytes));
+    let options = web_sys::BlobPropertyBag::new();
+    options.set_type(mime);
+    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options)
+        .map_err(|e| js_error(&e))?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|e| js_error(&e))?;
+    let a: web_sys::HtmlAnchorElement = document
+        .create_element("a")
+        .map_err(|e| js_error(&e))?
+        .dyn_into()
+        .map_err(|_| "cannot make an <a>".to_string())?;
+    a.set_href(&url);
+    a.set_download(name);
+    a.set_hidden(true);
+    let body = document.body().ok_or("no body")?;
+    body.append_child(&a).map_err(|e| js_error(&e))?;
+    a.click();
+    let _ = body.remove_child(&a);
+    // Revoke the URL once the download has had time to start.
+    let revoke = Closure::once_into_js(move || {
+        let _ = web_sys::Url::revoke_object_url(&url);
+    });
+    window
+        .set_timeout_with_callback_and_timeout_and_arguments_0(revoke.unchecked_ref(), 10_000)
+        .map_err(|e| js_error(&e))?;
+    Ok(())
+}

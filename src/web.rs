@@ -1,0 +1,231 @@
+//! The browser build's entry point (wasm32, `gui`): the same [`ShoulderApp`] as the desktop,
+//! run by eframe's `WebRunner` on a `<canvas>` of `web/index.html`, drawn through wgpu (WebGPU
+//! where the browser has it, else WebGL2).
+//!
+//! In: the page's canvas id; the scenario from the URL fragment (a shared link, see
+//! [`crate::app::share`]) over the settings eframe keeps in the browser's local storage. Out: the
+//! app on the canvas; the fragment rewritten as the user edits the scenario; and
+//! `window.shoulderlab_state`, a JSON object the page and its end-to-end test read:
+//! `solved` (solves shown so far), `frames`, `backend` (`WebGPU` or `WebGL2`), `fragment`,
+//! `error`, `status`, `solve_ms`, `first_solved_ms` (page clock [ms] when the first solve was
+//! shown), `frame` (the cursor's frame), `nmfp_at_cursor` and `peak_nmfp` (38 muscles, the forces
+//! the list, plots and colours show), `checksum` (their sum over all frames) and `viewport`
+//! (where the 3D view is, `[x0, y0, x1, y1]` in CSS pixels at zoom 1).
+
+use std::sync::Arc;
+
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+
+use crate::app::share::{apply_fragment, scenario_to_fragment};
+use crate::app::ShoulderApp;
+
+/// Start the app on the canvas with id `canvas_id`; rejects (with a message for the page) when
+/// the canvas is missing or no GPU context can be made.
+#[wasm_bindgen]
+pub async fn start(canvas_id: String) -> Result<(), JsValue> {
+    // Messages of wgpu and eframe go to the browser console.
+    eframe::WebLogger::init(log::LevelFilter::Warn).ok();
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or_else(|| JsValue::from_str("no document"))?;
+    let canvas: web_sys::HtmlCanvasElement = document
+        .get_element_by_id(&canvas_id)
+        .ok_or_else(|| JsValue::from_str(&format!("the page has no element #{canvas_id}")))?
+        .dyn_into()
+        .map_err(|_| JsValue::from_str(&format!("#{canvas_id} is not a <canvas>")))?;
+    let options = eframe::WebOptions {
+        renderer: eframe::Renderer::Wgpu,
+        ..Default::default()
+    };
+    eframe::WebRunner::new()
+        .start(
+            canvas,
+            options,
+            Box::new(|cc| Ok(Box::new(WebApp::new(cc)))),
+        )
+        .await
+}
+
+/// The app with what only the page has: the link in the URL and the published state.
+struct WebApp {
+    app: ShoulderApp,
+    /// The fragment the URL has now, as last read or written (no `#`).
+    fragment: String,
+    /// `WebGPU` or `WebGL2` (or what else wgpu chose).
+    backend: String,
+    /// Solves shown so far.
+    solved: u64,
+    /// Page clock [ms] when the first solve was shown.
+    first_solved_ms: Option<f64>,
+    /// The evaluation shown at the last frame (to count new ones).
+    shown: Option<Arc<crate::pipeline::Evaluation>>,
+    /// The state last published.
+    published: String,
+}
+
+fn window_fragment() -> Option<String> {
+    let hash = web_sys::window()?.location().hash().ok()?;
+    Some(hash.strip_prefix('#').unwrap_or(&hash).to_string())
+}
+
+fn now_ms() -> f64 {
+    web_sys::window()
+        .and_then(|w| js_sys::Reflect::get(&w, &JsValue::from_str("performance")).ok())
+        .and_then(|p| {
+            let now = js_sys::Reflect::get(&p, &JsValue::from_str("now")).ok()?;
+            now.dyn_ref::<js_sys::Function>()?.call0(&p).ok()?.as_f64()
+        })
+        .unwrap_or(0.0)
+}
+
+impl WebApp {
+    fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        let mut app = ShoulderApp::new(cc);
+        let backend = match cc.wgpu_render_state.as_ref().map(|rs| rs.adapter.get_info()) {
+            Some(info) => match info.backend {
+                wgpu::Backend::BrowserWebGpu => "WebGPU".to_string(),
+                wgpu::Backend::Gl => "WebGL2".to_string(),
+                other => format!("{other:?}"),
+            },
+            None => "none".to_string(),
+        };
+        // A motion file remembered from an earlier visit is gone with that page.
+        let mut scenario = app.settings.scenario.clone();
+        scenario.file = None;
+        let fragment = window_fragment().unwrap_or_default();
+        match apply_fragment(&scenario, &fragment) {
+            Ok(s) => scenario = s,
+            Err(e) => app.error = Some(e),
+        }
+        app.set_scenario(scenario);
+        Self {
+            app,
+            fragment,
+            backend,
+            solved: 0,
+            first_solved_ms: None,
+            shown: None,
+            published: String::new(),
+        }
+    }
+
+    /// A fragment the user (or a link) put in the URL: its scenario replaces the current one.
+    fn follow_link(&mut self) {
+        let Some(now) = window_fragment() else {
+            return;
+        };
+        if now == self.fragment {
+            return;
+        }
+        self.fragment = now;
+        match apply_fragment(&self.app.settings.scenario, &self.fragment) {
+            Ok(s) => {
+                self.app.error = None;
+                self.app.set_scenario(s);
+            }
+            Err(e) => self.app.error = Some(e),
+        }
+    }
+
+    /// The scenario as edited: written into the URL (without a new history entry).
+    fn update_link(&mut self) {
+        let wanted = scenario_to_fragment(&self.app.settings.scenario);
+        if wanted == self.fragment || self.app.settings.scenario.file.is_some() {
+            return;
+        }
+        let written = web_sys::window().and_then(|w| {
+            w.history()
+                .ok()?
+                .replace_state_with_url(&JsValue::NULL, "", Some(&format!("#{wanted}")))
+                .ok()
+        });
+        if written.is_some() {
+            self.fragment = wanted;
+        }
+    }
+
+    fn publish(&mut self) {
+        let a = &self.app;
+        let shown = a.current.as_ref().map(|c| c.evaluation.clone());
+        let new = match (&shown, &self.shown) {
+            (Some(now), Some(before)) => !Arc::ptr_eq(now, before),
+            (Some(_), None) => true,
+            _ => false,
+        };
+        if new {
+            self.solved += 1;
+            self.first_solved_ms.get_or_insert_with(now_ms);
+        }
+        self.shown = shown;
+        let frame = a.frame();
+        let (frames, solve_ms, nmfp, peak, checksum) = match &a.current {
+            Some(c) => {
+                let e = &c.evaluation;
+                let nmfp = frame.and_then(|f| e.frames.get(f)).map(|f| f.nmfp.clone());
+                let checksum: f64 = e
+                    .frames
+                    .iter()
+                    .flat_map(|f| f.nmfp.iter())
+                    .filter(|x| x.is_finite())
+                    .sum();
+                (
+                    e.frames.len(),
+                    Some(c.elapsed.as_secs_f64() * 1e3),
+                    nmfp,
+                    Some(e.summary.peak_nmfp.clone()),
+                    Some(checksum),
+                )
+            }
+            None => (0, None, None, None, None),
+        };
+        let s = &a.settings.scenario;
+        let state = serde_json::json!({
+            "solved": self.solved,
+            "solving": a.solving(),
+            "frames": frames,
+            "backend": self.backend,
+            "fragment": self.fragment,
+            "theta": s.theta,
+            "file": s.file.as_ref().map(|f| f.display().to_string()),
+            "error": a.error,
+            "status": a.status,
+            "solve_ms": solve_ms,
+            "first_solved_ms": self.first_solved_ms,
+            "frame": frame,
+            "nmfp_at_cursor": nmfp,
+            "peak_nmfp": peak,
+            "checksum": checksum,
+            "viewport": a.viewport_rect.map(|r| [r.min.x, r.min.y, r.max.x, r.max.y]),
+        })
+        .to_string();
+        if state == self.published {
+            return;
+        }
+        if let Some(w) = web_sys::window() {
+            if let Ok(v) = js_sys::JSON::parse(&state) {
+                let _ = js_sys::Reflect::set(&w, &JsValue::from_str("shoulderlab_state"), &v);
+            }
+        }
+        self.published = state;
+    }
+}
+
+impl eframe::App for WebApp {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        self.follow_link();
+        self.app.ui(ui, frame);
+        self.update_link();
+        self.publish();
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        self.app.save(storage);
+    }
+
+    /// Settings reach local storage soon after a change (eframe saves on this interval and when
+    /// the canvas loses focus; its save on closing the page does not fire).
+    fn auto_save_interval(&self) -> std::time::Duration {
+        std::time::Duration::from_secs(2)
+    }
+}

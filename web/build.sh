@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Build the browser version of ShoulderLab into web/pkg (then serve web/ with web/serve.sh).
+#
+# Needs (installs nothing itself):
+# - Debian's Rust, which can build std for wasm32 from source (rustup's toolchains here have no
+#   wasm32 target and cannot download one), and lld (/usr/bin/rust-lld links to it):
+#     apt-get install -y rustc-web cargo-web rust-web-src libstd-rust-web-dev lld-22
+# - wasm-bindgen-cli of exactly the wasm-bindgen version in Cargo.lock:
+#     cargo install wasm-bindgen-cli --version "$(web/build.sh --wasm-bindgen-version)"
+# Not wasm-opt: Debian's (binaryen 108) breaks the module.
+#
+# Environment: WASM_TARGET_DIR (default target/wasm32, kept apart from native builds, which must
+# not see -Zbuild-std), WASM_PROFILE (release, default, or dev).
+set -euo pipefail
+repo="$(cd "$(dirname "$0")/.." && pwd)"
+cd "$repo"
+
+lock_version() {
+  awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); print; exit }' Cargo.lock
+}
+if [ "${1:-}" = "--wasm-bindgen-version" ]; then
+  lock_version
+  exit 0
+fi
+
+fail() { echo "web/build.sh: $*" >&2; exit 1; }
+
+want="$(lock_version)"
+[ -n "$want" ] || fail "Cargo.lock names no wasm-bindgen version"
+[ -x /usr/bin/cargo ] && [ -x /usr/bin/rustc ] ||
+  fail "Debian's Rust is missing: apt-get install -y rustc-web cargo-web rust-web-src libstd-rust-web-dev lld-22"
+sysroot="$(/usr/bin/rustc --print sysroot)"
+[ -d "$sysroot/lib/rustlib/src/rust/library" ] ||
+  fail "the Rust library source for -Zbuild-std is missing ($sysroot/lib/rustlib/src): apt-get install -y rust-web-src"
+[ -e /usr/bin/rust-lld ] && /usr/bin/rust-lld -flavor wasm --version >/dev/null 2>&1 ||
+  fail "/usr/bin/rust-lld does not run: apt-get install -y lld-22"
+command -v wasm-bindgen >/dev/null ||
+  fail "wasm-bindgen is missing: cargo install wasm-bindgen-cli --version $want"
+have="$(wasm-bindgen --version | awk '{print $2}')"
+[ "$have" = "$want" ] ||
+  fail "wasm-bindgen $have does not match wasm-bindgen $want in Cargo.lock: cargo install wasm-bindgen-cli --version $want"
+
+target_dir="${WASM_TARGET_DIR:-$repo/target/wasm32}"
+profile="${WASM_PROFILE:-release}"
+case "$profile" in
+  release) profile_flag=(--release); profile_dir=release ;;
+  dev) profile_flag=(); profile_dir=debug ;;
+  *) fail "WASM_PROFILE must be release or dev, not $profile" ;;
+esac
+
+echo "web/build.sh: building the wasm ($profile, $(/usr/bin/rustc --version)) into $target_dir"
+# Debian's toolchain first on PATH (not rustup's proxies); RUSTC_BOOTSTRAP for -Zbuild-std.
+# No debug info in the browser build (the release profile keeps line tables for native
+# profiling).
+env PATH="/usr/bin:$PATH" RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc RUSTC_BOOTSTRAP=1 \
+  CARGO_TARGET_DIR="$target_dir" CARGO_PROFILE_RELEASE_DEBUG=false \
+  /usr/bin/cargo rustc --lib "${profile_flag[@]}" --target wasm32-unknown-unknown \
+  -Zbuild-std=std,panic_abort --crate-type cdylib
+
+wasm="$target_dir/wasm32-unknown-unknown/$profile_dir/shoulderlab.wasm"
+[ -f "$wasm" ] || fail "the build left no $wasm"
+rm -rf web/pkg
+wasm-bindgen --target web --no-typescript --out-dir web/pkg --out-name shoulderlab "$wasm"
+size=$(stat -c %s web/pkg/shoulderlab_bg.wasm)
+echo "web/build.sh: web/pkg/shoulderlab_bg.wasm is $size bytes ($(awk "BEGIN { printf \"%.1f\", $size / 1048576 }") MiB)"

@@ -1,0 +1,352 @@
+// End-to-end test of the browser build: the page served on 127.0.0.1, opened in headless
+// Chromium (Debian's /usr/bin/chromium, driven by playwright-core; no browser is downloaded)
+// once on WebGL2 (SwiftShader) and once on WebGPU (SwiftShader Vulkan).
+//
+// Usage: node web/e2e.mjs BASE_URL OUT_DIR   (web/e2e.sh builds, serves and calls this)
+//
+// Each run: waits for the first solved frame (window.shoulderlab_state, published by src/web.rs),
+// checks the backend, then the pixels of a screenshot (not blank; bone colours and viridis muscle
+// colours in the 3D view, the plots drawn); changes ϑ through the URL fragment and checks that
+// the displayed forces changed; reloads without the fragment and finds the scenario in local
+// storage; feeds a malformed TRC and a malformed C3D to the page's file input and finds the
+// error in the app with nothing crashed; then opens a valid TRC and finds it solved. No console
+// error, page error or request off 127.0.0.1 is allowed. Writes screenshots and results.json
+// (timings) to OUT_DIR, and ends with "N passed, N failed".
+
+import { chromium } from "playwright-core";
+import { readFileSync, writeFileSync, mkdirSync, mkdtempSync, rmSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join, dirname } from "node:path";
+import { fileURLToPath } from "node:url";
+import { inflateSync } from "node:zlib";
+
+const here = dirname(fileURLToPath(import.meta.url));
+const [base, outDir] = process.argv.slice(2);
+if (!base || !outDir) {
+  console.error("usage: node web/e2e.mjs BASE_URL OUT_DIR");
+  process.exit(2);
+}
+mkdirSync(outDir, { recursive: true });
+
+// ---- colours (src/scene/mod.rs BONE, src/scene/colormap.rs VIRIDIS) ----
+const BONE = [0.89, 0.86, 0.78];
+const VIRIDIS = [
+  [0x44, 0x01, 0x54], [0x48, 0x28, 0x78], [0x3e, 0x4a, 0x89], [0x31, 0x68, 0x8e],
+  [0x26, 0x82, 0x8e], [0x1f, 0x9e, 0x89], [0x35, 0xb7, 0x79], [0x6d, 0xcd, 0x59],
+  [0xb4, 0xde, 0x2c], [0xfd, 0xe7, 0x25],
+].map((c) => c.map((v) => v / 255));
+const toLinear = (c) => (c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
+const lin = (rgb) => rgb.map(toLinear);
+const norm = (v) => {
+  const n = Math.hypot(...v);
+  return n > 0 ? v.map((x) => x / n) : v;
+};
+const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+const BONE_DIR = norm(lin(BONE));
+// viridis sampled finely (interpolated in sRGB as the app does), as linear directions.
+const VIRIDIS_DIRS = [];
+for (let i = 0; i <= 90; i++) {
+  const x = (i / 90) * 9;
+  const k = Math.min(Math.floor(x), 8);
+  const f = x - k;
+  const c = [0, 1, 2].map((j) => VIRIDIS[k][j] * (1 - f) + VIRIDIS[k + 1][j] * f);
+  VIRIDIS_DIRS.push(norm(lin(c)));
+}
+
+// ---- a small PNG decoder (8-bit RGB/RGBA, not interlaced: what Chromium writes) ----
+function decodePng(buf) {
+  if (buf.readUInt32BE(0) !== 0x89504e47) throw new Error("not a PNG");
+  let pos = 8;
+  let width, height, colourType;
+  const idat = [];
+  while (pos < buf.length) {
+    const len = buf.readUInt32BE(pos);
+    const type = buf.toString("ascii", pos + 4, pos + 8);
+    const data = buf.subarray(pos + 8, pos + 8 + len);
+    if (type === "IHDR") {
+      width = data.readUInt32BE(0);
+      height = data.readUInt32BE(4);
+      if (data[8] !== 8 || data[12] !== 0) throw new Error("PNG is not 8-bit non-interlaced");
+      colourType = data[9];
+    } else if (type === "IDAT") idat.push(data);
+    else if (type === "IEND") break;
+    pos += 12 + len;
+  }
+  const bpp = { 2: 3, 6: 4 }[colourType];
+  if (!bpp) throw new Error(`PNG colour type ${colourType} not handled`);
+  const raw = inflateSync(Buffer.concat(idat));
+  const stride = width * bpp;
+  const out = Buffer.alloc(width * height * 4);
+  let prev = Buffer.alloc(stride);
+  for (let y = 0; y < height; y++) {
+    const filter = raw[y * (stride + 1)];
+    const line = Buffer.from(raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1)));
+    for (let i = 0; i < stride; i++) {
+      const a = i >= bpp ? line[i - bpp] : 0;
+      const b = prev[i];
+      const c = i >= bpp ? prev[i - bpp] : 0;
+      let p;
+      switch (filter) {
+        case 0: p = 0; break;
+        case 1: p = a; break;
+        case 2: p = b; break;
+        case 3: p = (a + b) >> 1; break;
+        case 4: {
+          const pa = Math.abs(b - c), pb = Math.abs(a - c), pc = Math.abs(a + b - 2 * c);
+          p = pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+          break;
+        }
+        default: throw new Error(`PNG filter ${filter}`);
+      }
+      line[i] = (line[i] + p) & 0xff;
+    }
+    for (let x = 0; x < width; x++) {
+      out[(y * width + x) * 4] = line[x * bpp];
+      out[(y * width + x) * 4 + 1] = line[x * bpp + 1];
+      out[(y * width + x) * 4 + 2] = line[x * bpp + 2];
+      out[(y * width + x) * 4 + 3] = bpp === 4 ? line[x * bpp + 3] : 255;
+    }
+    prev = line;
+  }
+  return { width, height, pixels: out };
+}
+
+// Pixel statistics of a region: distinct colours, bone-coloured and viridis-coloured pixels.
+function analyse(img, [x0, y0, x1, y1], exclude = []) {
+  const colours = new Set();
+  let bone = 0;
+  let viridis = 0;
+  const bins = new Set();
+  for (let y = Math.max(0, Math.floor(y0)); y < Math.min(img.height, Math.ceil(y1)); y++) {
+    for (let x = Math.max(0, Math.floor(x0)); x < Math.min(img.width, Math.ceil(x1)); x++) {
+      if (exclude.some(([a, b, c, d]) => x >= a && x < c && y >= b && y < d)) continue;
+      const i = (y * img.width + x) * 4;
+      const rgb = [img.pixels[i], img.pixels[i + 1], img.pixels[i + 2]];
+      colours.add((rgb[0] << 16) | (rgb[1] << 8) | rgb[2]);
+      const l = lin(rgb.map((v) => v / 255));
+      const mag = Math.hypot(...l);
+      if (mag < 0.02) continue;
+      const d = l.map((v) => v / mag);
+      const max = Math.max(...rgb), min = Math.min(...rgb);
+      // Shading scales a surface's linear colour, so compare directions.
+      if (dot(d, BONE_DIR) > 0.9995 && max > 60) bone++;
+      if (max > 0 && (max - min) / max > 0.35) {
+        let best = -1, at = 0;
+        VIRIDIS_DIRS.forEach((v, k) => {
+          const c = dot(d, v);
+          if (c > best) { best = c; at = k; }
+        });
+        if (best > 0.9985) {
+          viridis++;
+          bins.add(Math.floor(at / 10));
+        }
+      }
+    }
+  }
+  return { colours: colours.size, bone, viridis, viridisBins: [...bins].sort((a, b) => a - b) };
+}
+
+// ---- the test ----
+let passed = 0;
+let failed = 0;
+const failures = [];
+function check(what, ok, detail = "") {
+  if (ok) {
+    passed++;
+    console.log(`ok   ${what}${detail ? ` (${detail})` : ""}`);
+  } else {
+    failed++;
+    failures.push(what);
+    console.log(`FAIL ${what}${detail ? ` (${detail})` : ""}`);
+  }
+  return ok;
+}
+
+const common = [
+  "--no-sandbox",
+  "--disable-quic",
+  "--no-first-run",
+  "--disable-background-networking",
+  "--disable-component-update",
+  "--disable-sync",
+];
+const modes = [
+  { name: "webgl2", backend: "WebGL2", args: [...common, "--disable-gpu"] },
+  {
+    name: "webgpu",
+    backend: "WebGPU",
+    args: [
+      ...common,
+      "--enable-unsafe-webgpu",
+      "--enable-features=Vulkan",
+      "--use-vulkan=swiftshader",
+      "--use-angle=swiftshader",
+    ],
+  },
+];
+const only = process.env.E2E_MODES ? process.env.E2E_MODES.split(",") : null;
+const results = { base, modes: {} };
+const state = (page) => page.evaluate(() => window.shoulderlab_state ?? null);
+const frames = (page, n = 3) =>
+  page.evaluate(
+    (n) =>
+      new Promise((resolve) => {
+        const step = (k) => (k === 0 ? resolve() : requestAnimationFrame(() => step(k - 1)));
+        step(n);
+      }),
+    n,
+  );
+// Wait until the app has shown more than `after` solves (or an error, when `orError`).
+async function waitSolved(page, after, timeout, extra = "true") {
+  await page.waitForFunction(
+    ([n, extra]) => {
+      const s = window.shoulderlab_state;
+      // eslint-disable-next-line no-new-func
+      if (s && s.solved > n && !s.solving && new Function("s", `return ${extra}`)(s)) {
+        window.__solved_at = performance.now();
+        return true;
+      }
+      return false;
+    },
+    [after, extra],
+    { timeout, polling: "raf" },
+  );
+  return state(page);
+}
+
+const scenario = "subject=male-mean&az=0&el=35&dist=85&load=25&theta=1";
+
+for (const mode of modes) {
+  if (only && !only.includes(mode.name)) continue;
+  console.log(`--- ${mode.name} ---`);
+  const r = {};
+  results.modes[mode.name] = r;
+  const profile = mkdtempSync(join(tmpdir(), `shoulderlab-e2e-${mode.name}-`));
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: "/usr/bin/chromium",
+    headless: true,
+    args: mode.args,
+    viewport: { width: 1400, height: 850 },
+    deviceScaleFactor: 1,
+    acceptDownloads: false,
+  });
+  const errors = [];
+  const offsite = [];
+  try {
+    const page = context.pages()[0] ?? (await context.newPage());
+    page.on("console", (m) => {
+      if (m.type() === "error") errors.push(`console: ${m.text()}`);
+    });
+    page.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
+    page.on("crash", () => errors.push("the page crashed"));
+    await context.route("**/*", (route) => {
+      const url = new URL(route.request().url());
+      if (url.hostname === "127.0.0.1" || url.protocol === "data:" || url.protocol === "blob:") {
+        return route.continue();
+      }
+      offsite.push(url.href);
+      return route.abort();
+    });
+
+    // 1. The first solved frame.
+    const t0 = Date.now();
+    await page.goto(`${base}#${scenario}`);
+    let s = await waitSolved(page, 0, 240_000);
+    r.first_solved_wall_ms = Date.now() - t0;
+    r.first_solved_page_ms = s.first_solved_ms;
+    r.first_solve_ms = s.solve_ms;
+    check(`${mode.name}: first solved frame`, s.solved >= 1 && s.frames > 0,
+      `${s.frames} frames, solve ${s.solve_ms?.toFixed(0)} ms, shown at ${s.first_solved_ms?.toFixed(0)} ms after navigation`);
+    check(`${mode.name}: backend is ${mode.backend}`, s.backend === mode.backend, `got ${s.backend}`);
+    check(`${mode.name}: no error shown`, s.error === null, `${s.error}`);
+    await frames(page, 4);
+    s = await state(page);
+    const shot1 = await page.screenshot({ path: join(outDir, `${mode.name}-theta1.png`) });
+    const img = decodePng(shot1);
+    const vp = s.viewport;
+    check(`${mode.name}: the 3D view has a place`, Array.isArray(vp) && vp[2] - vp[0] > 200, JSON.stringify(vp));
+    const legend = [vp[2] - 70, vp[1], vp[2], vp[1] + 60 + 0.35 * (vp[3] - vp[1])];
+    const view = analyse(img, vp, [legend]);
+    const whole = analyse(img, [0, 0, img.width, img.height]);
+    const plots = analyse(img, [vp[2] + 10, vp[1], img.width, vp[3]]);
+    r.pixels = { view, plots: { colours: plots.colours }, whole: { colours: whole.colours } };
+    check(`${mode.name}: the page is not blank`, whole.colours > 200, `${whole.colours} colours`);
+    check(`${mode.name}: the 3D view shows bone colours`, view.bone > 500, `${view.bone} px`);
+    check(`${mode.name}: the 3D view shows viridis muscle colours`, view.viridis > 100 && view.viridisBins.length >= 1,
+      `${view.viridis} px, bins ${view.viridisBins}`);
+    check(`${mode.name}: the plots are drawn`, plots.colours > 30, `${plots.colours} colours`);
+
+    // 2. Another ϑ through the link: the forces shown change.
+    const before = s;
+    await page.evaluate(() => {
+      window.__changed_at = performance.now();
+      location.hash = "theta=0.6";
+    });
+    s = await waitSolved(page, before.solved, 120_000, "s.theta === 0.6");
+    r.resolve_wall_ms = await page.evaluate(() => window.__solved_at - window.__changed_at);
+    r.resolve_solve_ms = s.solve_ms;
+    const changed = s.nmfp_at_cursor.some((v, k) => Math.abs(v - before.nmfp_at_cursor[k]) > 1e-6);
+    check(`${mode.name}: ϑ = 0.6 from the link re-solves`, s.theta === 0.6 && s.solved === before.solved + 1,
+      `re-solve ${r.resolve_solve_ms.toFixed(0)} ms in the solver, ${r.resolve_wall_ms.toFixed(0)} ms from the link to the shown frame`);
+    check(`${mode.name}: the displayed forces changed`, changed && s.checksum !== before.checksum,
+      `checksum ${before.checksum.toFixed(3)} → ${s.checksum.toFixed(3)}`);
+    check(`${mode.name}: the link is rewritten with the scenario`, s.fragment.includes("theta=0.6") && s.fragment.includes("subject=male-mean"), s.fragment);
+    await frames(page, 4);
+    await page.screenshot({ path: join(outDir, `${mode.name}-theta06.png`) });
+
+    // 3. Local storage: the scenario comes back without the link.
+    await page.waitForTimeout(2500);
+    await page.mouse.move(700, 400); // a frame, in which eframe auto-saves
+    await frames(page, 3);
+    await page.mouse.move(710, 410);
+    await frames(page, 3);
+    await page.evaluate(() => history.replaceState(null, "", location.pathname));
+    await page.reload();
+    s = await waitSolved(page, 0, 240_000);
+    check(`${mode.name}: settings come back from local storage`, s.theta === 0.6, `ϑ = ${s.theta}, link ${s.fragment}`);
+
+    // 4. Malformed motion files: the error shows in the app, nothing crashes.
+    const solvedBefore = s.solved;
+    await page.setInputFiles("#motion-file", {
+      name: "broken.trc",
+      mimeType: "text/plain",
+      buffer: Buffer.from("PathFileType\t4\t(X/Y/Z)\tbroken.trc\nthis is not a TRC header\n"),
+    });
+    await page.waitForFunction(() => window.shoulderlab_state?.error?.includes("broken.trc"), null, { timeout: 30_000 });
+    s = await state(page);
+    check(`${mode.name}: a malformed TRC is refused with its name`, s.error.startsWith("cannot open the motion file") && s.file === null, s.error);
+    await frames(page, 3);
+    await page.screenshot({ path: join(outDir, `${mode.name}-malformed.png`) });
+    await page.setInputFiles("#motion-file", {
+      name: "broken.c3d",
+      mimeType: "application/octet-stream",
+      buffer: readFileSync(join(here, "..", "tests", "data", "motion", "fuzz_c3dio_oom2.c3d")),
+    });
+    await page.waitForFunction(() => window.shoulderlab_state?.error?.includes("broken.c3d"), null, { timeout: 30_000 });
+    s = await state(page);
+    check(`${mode.name}: a malformed C3D is refused with its name`, s.error.includes("broken.c3d") && s.solved === solvedBefore, s.error);
+
+    // 5. A valid motion file from "disk" solves.
+    const trc = "reach_az45_el20_d70.trc";
+    await page.setInputFiles("#motion-file", join(here, "e2e", trc));
+    s = await waitSolved(page, solvedBefore, 120_000, `s.file === "${trc}"`);
+    check(`${mode.name}: a TRC from the file picker is solved`, s.error === null && s.frames === 175, `${s.frames} frames, ${s.error}`);
+    await frames(page, 3);
+    await page.screenshot({ path: join(outDir, `${mode.name}-trc.png`) });
+
+    check(`${mode.name}: the page is alive`, (await page.evaluate(() => 1 + 1)) === 2);
+  } catch (e) {
+    check(`${mode.name}: the run finished`, false, e.message.split("\n")[0]);
+  } finally {
+    check(`${mode.name}: no console or page errors`, errors.length === 0, errors.slice(0, 5).join(" | "));
+    check(`${mode.name}: no requests off 127.0.0.1`, offsite.length === 0, offsite.slice(0, 3).join(" "));
+    await context.close();
+    rmSync(profile, { recursive: true, force: true });
+  }
+}
+
+writeFileSync(join(outDir, "results.json"), JSON.stringify(results, null, 2));
+console.log(JSON.stringify(results, null, 2));
+if (failures.length) console.log(`failed: ${failures.join("; ")}`);
+console.log(`${passed} passed, ${failed} failed`);
+process.exit(failed === 0 && passed > 0 ? 0 : 1);
