@@ -162,6 +162,7 @@ pub fn render(a: &RenderArgs) -> Result<()> {
     let (trial, _) = a.trial.trial()?;
     let theta = trial.params.stability_multiplier;
     let mut pipeline = Pipeline::new(trial)?;
+    pipeline.solve_options.solver = crate::solver_kind(&a.trial.edits.solver)?;
     let eval = pipeline.evaluate()?;
     let model = pipeline.model();
     let mut bones = BoneMeshes::procedural(model);
