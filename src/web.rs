@@ -82,7 +82,11 @@ fn now_ms() -> f64 {
 impl WebApp {
     fn new(cc: &eframe::CreationContext<'_>) -> Self {
         let mut app = ShoulderApp::new(cc);
-        let backend = match cc.wgpu_render_state.as_ref().map(|rs| rs.adapter.get_info()) {
+        let backend = match cc
+            .wgpu_render_state
+            .as_ref()
+            .map(|rs| rs.adapter.get_info())
+        {
             Some(info) => match info.backend {
                 wgpu::Backend::BrowserWebGpu => "WebGPU".to_string(),
                 wgpu::Backend::Gl => "WebGL2".to_string(),

@@ -634,3 +634,42 @@ fn c3d_parameters_that_would_exhaust_memory_are_refused() {
         );
     }
 }
+
+#[test]
+fn a_motion_file_in_memory_loads_as_from_disk() {
+    // The browser build hands the picked file's bytes to `load_motion_bytes`; the desktop reads
+    // the same file with `load_motion_file`: one parser, one result, the same messages.
+    use shoulderlab::motion::{load_motion_bytes, load_motion_file, DEFAULT_MAX_GAP_FRAMES};
+    let map = LandmarkMap::default();
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("web/e2e/reach_az45_el20_d70.trc");
+    let bytes = std::fs::read(&path).expect("read");
+    let name = path.display().to_string();
+    let from_disk = load_motion_file(&path, &map, DEFAULT_MAX_GAP_FRAMES).expect("loads");
+    let in_memory = load_motion_bytes(&name, &bytes, &map, DEFAULT_MAX_GAP_FRAMES).expect("loads");
+    assert_eq!(in_memory.motion, from_disk.motion);
+    assert_eq!(in_memory.motion.len(), 175);
+
+    let bad = b"PathFileType\t4\t(X/Y/Z)\tbroken.trc\nnot a header\n";
+    let e = err_text(load_motion_bytes(
+        "broken.trc",
+        bad,
+        &map,
+        DEFAULT_MAX_GAP_FRAMES,
+    ));
+    assert_contains(&e, &["broken.trc", "line 2", "DataRate"]);
+    let e = err_text(load_motion_bytes(
+        "trial.mot",
+        &bytes,
+        &map,
+        DEFAULT_MAX_GAP_FRAMES,
+    ));
+    assert_contains(&e, &["trial.mot", "use .trc, .c3d or .csv"]);
+    let c3d = std::fs::read(data_dir().join("fuzz_c3dio_oom2.c3d")).expect("read");
+    let e = err_text(load_motion_bytes(
+        "broken.C3D",
+        &c3d,
+        &map,
+        DEFAULT_MAX_GAP_FRAMES,
+    ));
+    assert_contains(&e, &["broken.C3D", "name length is -128"]);
+}

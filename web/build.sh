@@ -10,7 +10,8 @@
 # Not wasm-opt: Debian's (binaryen 108) breaks the module.
 #
 # Environment: WASM_TARGET_DIR (default target/wasm32, kept apart from native builds, which must
-# not see -Zbuild-std), WASM_PROFILE (release, default, or dev).
+# not see -Zbuild-std), WASM_PROFILE (release, default, or dev), WASM_KEEP_NAMES=1 (keep function
+# names in the module, for stack traces).
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$repo"
@@ -60,6 +61,10 @@ env PATH="/usr/bin:$PATH" RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc RUSTC_BO
 wasm="$target_dir/wasm32-unknown-unknown/$profile_dir/shoulderlab.wasm"
 [ -f "$wasm" ] || fail "the build left no $wasm"
 rm -rf web/pkg
-wasm-bindgen --target web --no-typescript --out-dir web/pkg --out-name shoulderlab "$wasm"
+# The name section (function names for stack traces, 2.5 MB) stays out unless WASM_KEEP_NAMES=1;
+# panic messages keep their file and line either way.
+names=(--remove-name-section)
+if [ "${WASM_KEEP_NAMES:-0}" = 1 ]; then names=(); fi
+wasm-bindgen --target web --no-typescript "${names[@]}" --out-dir web/pkg --out-name shoulderlab "$wasm"
 size=$(stat -c %s web/pkg/shoulderlab_bg.wasm)
 echo "web/build.sh: web/pkg/shoulderlab_bg.wasm is $size bytes ($(awk "BEGIN { printf \"%.1f\", $size / 1048576 }") MiB)"

@@ -303,7 +303,7 @@ impl ShoulderApp {
     /// Browser build: take the files the picker read, and a PNG export the GPU has finished.
     #[cfg(target_arch = "wasm32")]
     fn poll_web(&mut self, ctx: &egui::Context) {
-        for f in self.web.take_picked() {
+        for f in self.web.take_picked(ctx) {
             match f.bytes {
                 Ok(bytes) => self.open_motion_bytes(&f.name, &bytes),
                 Err(e) => self.error = Some(format!("cannot open the motion file: {e}")),
@@ -314,7 +314,11 @@ impl ShoulderApp {
             let _ = off.gpu.device.poll(wgpu::PollType::Poll);
             match off.finish_render(&pending) {
                 Ok(Some(img)) => {
-                    self.status = match web_io::download("shoulderlab_view.png", "image/png", &img.to_png()) {
+                    self.status = match web_io::download(
+                        "shoulderlab_view.png",
+                        "image/png",
+                        &img.to_png(),
+                    ) {
                         Ok(()) => "downloaded shoulderlab_view.png".into(),
                         Err(e) => format!("export failed: {e}"),
                     };
@@ -1504,6 +1508,7 @@ impl ShoulderApp {
 }
 
 /// Run the desktop app (eframe, wgpu) on the remembered or default scenario.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn run_native() -> Result<(), String> {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()

@@ -75,9 +75,9 @@ pub fn apply_fragment(base: &Scenario, fragment: &str) -> Result<Scenario, Strin
     }
     let mut pairs = Vec::new();
     for part in fragment.split('&').filter(|p| !p.is_empty()) {
-        let (k, v) = part.split_once('=').ok_or_else(|| {
-            format!("link: `{}` is not key=value", unescape(part))
-        })?;
+        let (k, v) = part
+            .split_once('=')
+            .ok_or_else(|| format!("link: `{}` is not key=value", unescape(part)))?;
         pairs.push((unescape(k), unescape(v)));
     }
     let mut s = base.clone();
@@ -210,7 +210,10 @@ mod tests {
         s.azimuth_deg = -12.5;
         let f = scenario_to_fragment(&s);
         assert!(f.contains("sex=male") && f.contains("mass=51.5") && f.contains("loadkg=2.25"));
-        assert!(!f.contains("stature"), "unchanged preset fields stay out: {f}");
+        assert!(
+            !f.contains("stature"),
+            "unchanged preset fields stay out: {f}"
+        );
         let back = apply_fragment(&Scenario::default(), &format!("#{f}")).expect("parses");
         assert_eq!(back, s);
     }

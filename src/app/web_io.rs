@@ -26,6 +26,8 @@ pub struct PickedFile {
 pub struct WebIo {
     input: Option<web_sys::HtmlInputElement>,
     inbox: Rc<RefCell<Vec<PickedFile>>>,
+    /// Woken when a file arrives (egui paints only when asked).
+    wake: Rc<RefCell<Option<egui::Context>>>,
 }
 
 fn js_error(e: &JsValue) -> String {
@@ -42,11 +44,17 @@ impl WebIo {
     /// no picker, and [`WebIo::open_picker`] says so.
     pub fn new() -> Self {
         let inbox: Rc<RefCell<Vec<PickedFile>>> = Rc::default();
-        let input = Self::attach(&inbox).map_err(|e| log::warn!("no file input: {e}")).ok();
-        Self { input, inbox }
+        let wake: Rc<RefCell<Option<egui::Context>>> = Rc::default();
+        let input = Self::attach(&inbox, &wake)
+            .map_err(|e| log::warn!("no file input: {e}"))
+            .ok();
+        Self { input, inbox, wake }
     }
 
-    fn attach(inbox: &Rc<RefCell<Vec<PickedFile>>>) -> Result<web_sys::HtmlInputElement, String> {
+    fn attach(
+        inbox: &Rc<RefCell<Vec<PickedFile>>>,
+        wake: &Rc<RefCell<Option<egui::Context>>>,
+    ) -> Result<web_sys::HtmlInputElement, String> {
         let document = web_sys::window()
             .and_then(|w| w.document())
             .ok_or("the page has no document")?;
@@ -73,6 +81,7 @@ impl WebIo {
         input.set_type("file");
         input.set_accept(".trc,.c3d,.csv");
         let inbox = inbox.clone();
+        let wake = wake.clone();
         let target = input.clone();
         let on_change = Closure::<dyn FnMut()>::new(move || {
             let Some(files) = target.files() else {
@@ -83,13 +92,19 @@ impl WebIo {
                     continue;
                 };
                 let inbox = inbox.clone();
+                let wake = wake.clone();
                 wasm_bindgen_futures::spawn_local(async move {
                     let name = file.name();
                     let bytes = wasm_bindgen_futures::JsFuture::from(file.array_buffer())
                         .await
                         .map(|buf| js_sys::Uint8Array::new(&buf).to_vec())
-                        .map_err(|e| format!("the browser could not read {name}: {}", js_error(&e)));
+                        .map_err(|e| {
+                            format!("the browser could not read {name}: {}", js_error(&e))
+                        });
                     inbox.borrow_mut().push(PickedFile { name, bytes });
+                    if let Some(ctx) = wake.borrow().as_ref() {
+                        ctx.request_repaint();
+                    }
                 });
             }
             // Picking the same file again must fire `change` again.
@@ -114,8 +129,12 @@ impl WebIo {
         }
     }
 
-    /// The files read since the last call, in the order they arrived.
-    pub fn take_picked(&self) -> Vec<PickedFile> {
+    /// The files read since the last call, in the order they arrived; `ctx` is woken when
+    /// the next one arrives.
+    pub fn take_picked(&self, ctx: &egui::Context) -> Vec<PickedFile> {
+        if self.wake.borrow().is_none() {
+            *self.wake.borrow_mut() = Some(ctx.clone());
+        }
         std::mem::take(&mut *self.inbox.borrow_mut())
     }
 }
