@@ -9,7 +9,8 @@
 // colours in the 3D view, the plots drawn); changes ϑ through the URL fragment and checks that
 // the displayed forces changed; reloads without the fragment and finds the scenario in local
 // storage; feeds a malformed TRC and a malformed C3D to the page's file input and finds the
-// error in the app with nothing crashed; then opens a valid TRC and finds it solved. No console
+// error in the app with nothing crashed; opens a valid TRC through File ▸ Open motion file… and
+// finds it solved; downloads the tables and a PNG of the view and checks them. No console
 // error, page error or request off 127.0.0.1 is allowed. Writes screenshots and results.json
 // (timings) to OUT_DIR, and ends with "N passed, N failed".
 
@@ -214,6 +215,21 @@ async function waitSolved(page, after, timeout, extra = "true") {
   return state(page);
 }
 
+// A click as egui sees one on slow (software) frames: hover first, then press and release
+// together (egui's menus open on the press, so a release in a later frame closes them again).
+async function clickAt(page, x, y) {
+  await page.mouse.move(x, y);
+  await frames(page, 2);
+  await page.mouse.click(x, y);
+  await frames(page, 3);
+}
+// Open the File menu and wait until it is drawn.
+async function fileMenu(page) {
+  await clickAt(page, 19, 12);
+  await page.waitForTimeout(300);
+  await frames(page, 3);
+}
+
 const scenario = "subject=male-mean&az=0&el=35&dist=85&load=25&theta=1";
 
 for (const mode of modes) {
@@ -228,7 +244,7 @@ for (const mode of modes) {
     args: mode.args,
     viewport: { width: 1400, height: 850 },
     deviceScaleFactor: 1,
-    acceptDownloads: false,
+    acceptDownloads: true,
   });
   const errors = [];
   const offsite = [];
@@ -326,17 +342,53 @@ for (const mode of modes) {
     s = await state(page);
     check(`${mode.name}: a malformed C3D is refused with its name`, s.error.includes("broken.c3d") && s.solved === solvedBefore, s.error);
 
-    // 5. A valid motion file from "disk" solves.
+    // 5. File ▸ Open motion file… opens the browser's picker; a valid TRC from it solves.
+    // (Menu positions: egui's layout at this window size, fonts and scale.)
     const trc = "reach_az45_el20_d70.trc";
-    await page.setInputFiles("#motion-file", join(here, "e2e", trc));
+    await fileMenu(page);
+    const [chooser] = await Promise.all([
+      page.waitForEvent("filechooser", { timeout: 10_000 }),
+      clickAt(page, 72, 39), // Open motion file…
+    ]);
+    await chooser.setFiles(join(here, "e2e", trc));
     s = await waitSolved(page, solvedBefore, 120_000, `s.file === "${trc}"`);
     check(`${mode.name}: a TRC from the file picker is solved`, s.error === null && s.frames === 175, `${s.frames} frames, ${s.error}`);
     await frames(page, 3);
     await page.screenshot({ path: join(outDir, `${mode.name}-trc.png`) });
 
+    // 6. Exports arrive as downloads: the tables of the trial shown, and a PNG of the view.
+    const downloads = [];
+    page.on("download", (d) => downloads.push(d));
+    await fileMenu(page);
+    await clickAt(page, 100, 94); // Download CSV, JSON and STO
+    await page.waitForFunction(() => window.shoulderlab_state?.status?.startsWith("downloaded"), null, { timeout: 10_000 });
+    for (let k = 0; k < 50 && downloads.length < 3; k++) await page.waitForTimeout(100);
+    const got = {};
+    for (const d of downloads.splice(0)) got[d.suggestedFilename()] = readFileSync(await d.path());
+    const csv = got["shoulderlab_frames.csv"]?.toString() ?? "";
+    const json = got["shoulderlab_summary.json"] ? JSON.parse(got["shoulderlab_summary.json"]) : null;
+    check(`${mode.name}: CSV, JSON and STO download`,
+      csv.trim().split("\n").length === 176 && json?.scenario?.file === trc && "shoulderlab_forces.sto" in got,
+      `${Object.keys(got).join(", ")}; CSV ${csv.trim().split("\n").length} lines`);
+    await fileMenu(page);
+    const [png] = await Promise.all([
+      page.waitForEvent("download", { timeout: 60_000 }),
+      clickAt(page, 94, 140), // Download PNG of the view
+    ]);
+    await png.saveAs(join(outDir, `${mode.name}-download.png`));
+    const exported = decodePng(readFileSync(await png.path()));
+    const exportedView = analyse(exported, [0, 0, exported.width, exported.height]);
+    check(`${mode.name}: the PNG download is the view`,
+      png.suggestedFilename() === "shoulderlab_view.png" && exported.width === 1920 && exported.height === 1080 &&
+        exportedView.bone > 1000 && exportedView.viridis > 100,
+      `${exported.width}×${exported.height}, ${exportedView.bone} bone px, ${exportedView.viridis} viridis px`);
+
     check(`${mode.name}: the page is alive`, (await page.evaluate(() => 1 + 1)) === 2);
   } catch (e) {
     check(`${mode.name}: the run finished`, false, e.message.split("\n")[0]);
+    for (const p of context.pages()) {
+      await p.screenshot({ path: join(outDir, `${mode.name}-failure.png`) }).catch(() => {});
+    }
   } finally {
     check(`${mode.name}: no console or page errors`, errors.length === 0, errors.slice(0, 5).join(" | "));
     check(`${mode.name}: no requests off 127.0.0.1`, offsite.length === 0, offsite.slice(0, 3).join(" "));
