@@ -201,8 +201,10 @@ mod tests {
 
     #[test]
     fn an_edited_subject_and_a_load_in_kg_round_trip() {
-        let mut s = Scenario::default();
-        s.subject = Subject::preset("female-5th").expect("preset");
+        let mut s = Scenario {
+            subject: Subject::preset("female-5th").expect("preset"),
+            ..Scenario::default()
+        };
         s.subject.mass_kg = 51.5;
         s.subject.sex = Sex::Male;
         s.load = LoadInput::Kg(2.25);
@@ -220,8 +222,10 @@ mod tests {
 
     #[test]
     fn a_partial_link_changes_only_its_keys_and_drops_a_motion_file() {
-        let mut base = Scenario::default();
-        base.file = Some("trial.trc".into());
+        let base = Scenario {
+            file: Some("trial.trc".into()),
+            ..Scenario::default()
+        };
         let s = apply_fragment(&base, "#theta=0.4").expect("parses");
         assert_eq!(s.theta, 0.4);
         assert_eq!(s.file, None);
