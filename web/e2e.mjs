@@ -290,6 +290,10 @@ for (const mode of modes) {
     check(`${mode.name}: the 3D view shows bone colours`, view.bone > 500, `${view.bone} px`);
     check(`${mode.name}: the 3D view shows viridis muscle colours`, view.viridis > 100 && view.viridisBins.length >= 1,
       `${view.viridis} px, bins ${view.viridisBins}`);
+    // The classifier itself: the empty corner of the view (background only) has neither.
+    const corner = analyse(img, [vp[0] + 5, vp[1] + 5, vp[0] + 150, vp[1] + 250]);
+    check(`${mode.name}: the view's empty corner has no bone or muscle colours`, corner.bone === 0 && corner.viridis === 0,
+      `${corner.bone} bone px, ${corner.viridis} viridis px`);
     check(`${mode.name}: the plots are drawn`, plots.colours > 30, `${plots.colours} colours`);
 
     // 2. Another ϑ through the link: the forces shown change.
