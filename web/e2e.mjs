@@ -8,9 +8,10 @@
 // checks the backend, then the pixels of a screenshot (not blank; bone colours and viridis muscle
 // colours in the 3D view, the plots drawn); changes ϑ through the URL fragment and checks that
 // the displayed forces changed; reloads without the fragment and finds the scenario in local
-// storage; feeds a malformed TRC and a malformed C3D to the page's file input and finds the
-// error in the app with nothing crashed; opens a valid TRC through File ▸ Open motion file… and
-// finds it solved; downloads the tables and a PNG of the view and checks them. No console
+// storage; refuses a bad link; feeds a malformed TRC and a malformed C3D to the page's file
+// input and finds the error in the app with nothing crashed; opens a valid TRC through File ▸
+// Open motion file… and finds it solved; downloads the tables and a PNG of the view and checks
+// them. No console
 // error, page error or request off 127.0.0.1 is allowed. Writes screenshots and results.json
 // (timings) to OUT_DIR, and ends with "N passed, N failed".
 
@@ -324,6 +325,13 @@ for (const mode of modes) {
     await page.reload();
     s = await waitSolved(page, 0, 240_000);
     check(`${mode.name}: settings come back from local storage`, s.theta === 0.6, `ϑ = ${s.theta}, link ${s.fragment}`);
+
+    // A bad link is refused with what is wrong; the scenario stays.
+    await page.evaluate(() => { location.hash = "theta=7"; });
+    await page.waitForFunction(() => window.shoulderlab_state?.error?.startsWith("link:"), null, { timeout: 30_000 });
+    s = await state(page);
+    check(`${mode.name}: a bad link shows its error and keeps the scenario`,
+      s.error.includes("theta = 7 is outside 0.4 to 1") && s.theta === 0.6, s.error);
 
     // 4. Malformed motion files: the error shows in the app, nothing crashes.
     const solvedBefore = s.solved;
