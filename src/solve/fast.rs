@@ -591,7 +591,6 @@ impl FastSolver {
             self.schur[k * mr + k] += 1e-12 * trace.max(f64::MIN_POSITIVE);
         }
         fit(&mut self.tmp_m, m);
-        let sane = |v: f64| v.is_finite() && v > 1e-12 && v < 1e12;
         let mut force_scale = 0.0f64;
         let mut stress_scale = 0.0f64;
         if cholesky(&mut self.schur, mr) {
@@ -610,23 +609,11 @@ impl FastSolver {
             force_scale = t[..r0].iter().fold(force_scale, |acc, v| acc.max(v.abs()));
             self.tmp_m = t;
         }
-        if !sane(force_scale) {
-            force_scale = problem
-                .lower
-                .iter()
-                .chain(problem.upper.iter())
-                .filter(|v| v.is_finite())
-                .fold(0.0f64, |acc, v| acc.max(v.abs()));
-            if !sane(force_scale) {
-                force_scale = 1.0;
-            }
-        }
-        if !sane(stress_scale) {
-            stress_scale = force_scale * self.coef.iter().fold(0.0f64, |acc, &w| acc.max(w));
-            if !sane(stress_scale) {
-                stress_scale = 1.0;
-            }
-        }
+        let coef = &self.coef;
+        let (force_scale, stress_scale) =
+            Scaling::sane_scales(problem, force_scale, stress_scale, || {
+                coef.iter().fold(0.0f64, |acc, &w| acc.max(w))
+            });
         self.fs = force_scale;
         let fs = force_scale;
         self.obj_scale = stress_scale.powi(power);

@@ -334,6 +334,40 @@ pub(crate) struct Scaling {
 }
 
 impl Scaling {
+    /// The force and stress scales from an estimate of the solution, made safe: a scale that
+    /// is not finite or not within 1e-12..1e12 (b = 0 or a degenerate system) falls back —
+    /// the force scale to the largest finite bound, then 1; the stress scale to the force
+    /// scale times the largest objective weight (`max_weight`), then 1. Shared by
+    /// [`Scaling::of`] and the fast solver's own scaling.
+    pub fn sane_scales(
+        problem: &ForceProblem,
+        force_scale: f64,
+        stress_scale: f64,
+        max_weight: impl FnOnce() -> f64,
+    ) -> (f64, f64) {
+        let sane = |v: f64| v.is_finite() && v > 1e-12 && v < 1e12;
+        let mut force_scale = force_scale;
+        if !sane(force_scale) {
+            force_scale = problem
+                .lower
+                .iter()
+                .chain(problem.upper.iter())
+                .filter(|v| v.is_finite())
+                .fold(0.0f64, |acc, v| acc.max(v.abs()));
+            if !sane(force_scale) {
+                force_scale = 1.0;
+            }
+        }
+        let mut stress_scale = stress_scale;
+        if !sane(stress_scale) {
+            stress_scale = force_scale * max_weight();
+            if !sane(stress_scale) {
+                stress_scale = 1.0;
+            }
+        }
+        (force_scale, stress_scale)
+    }
+
     /// Scales from the minimum-norm solution of `a x = b` (bounds ignored): its largest
     /// component sets the force scale and its largest weighted term the stress scale.
     pub fn of(problem: &ForceProblem) -> Self {
@@ -356,30 +390,15 @@ impl Scaling {
                 x_ln = x;
             }
         }
-        let sane = |v: f64| v.is_finite() && v > 1e-12 && v < 1e12;
-        let mut force_scale = x_ln.amax();
-        if !sane(force_scale) {
-            // b = 0 or a degenerate system: fall back to the finite bounds, then to 1.
-            force_scale = problem
-                .lower
-                .iter()
-                .chain(problem.upper.iter())
-                .filter(|v| v.is_finite())
-                .fold(0.0f64, |acc, v| acc.max(v.abs()));
-            if !sane(force_scale) {
-                force_scale = 1.0;
-            }
-        }
         let terms = problem.objective.terms();
-        let mut stress_scale = terms
-            .iter()
-            .fold(0.0f64, |acc, &(i, w)| acc.max((w * x_ln[i]).abs()));
-        if !sane(stress_scale) {
-            stress_scale = force_scale * terms.iter().fold(0.0f64, |acc, &(_, w)| acc.max(w));
-            if !sane(stress_scale) {
-                stress_scale = 1.0;
-            }
-        }
+        let (force_scale, stress_scale) = Self::sane_scales(
+            problem,
+            x_ln.amax(),
+            terms
+                .iter()
+                .fold(0.0f64, |acc, &(i, w)| acc.max((w * x_ln[i]).abs())),
+            || terms.iter().fold(0.0f64, |acc, &(_, w)| acc.max(w)),
+        );
         Self {
             force_scale,
             stress_scale,
