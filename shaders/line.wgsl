@@ -1,7 +1,8 @@
-// Unlit one-pixel lines: the floor grid. World-space positions and sRGB colours
-// (src/render/mod.rs, `LineVertex`).
+// Unlit one-pixel lines: the floor grid. World-space positions and sRGB colours.
 
-struct VertexIn {
+// Mirrors `LineVertex` in src/render/gpu_types.rs (attributes tightly packed, 28 bytes;
+// tests/shaders.rs checks the offsets).
+struct LineVertex {
     @location(0) position: vec3<f32>,
     @location(1) colour: vec4<f32>,
 };
@@ -12,7 +13,7 @@ struct VertexOut {
 };
 
 @vertex
-fn vs_main(v: VertexIn) -> VertexOut {
+fn vs_main(v: LineVertex) -> VertexOut {
     var out: VertexOut;
     out.clip = globals.clip_from_world * vec4<f32>(v.position, 1.0);
     out.colour = v.colour;

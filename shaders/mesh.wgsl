@@ -1,5 +1,5 @@
 // Lit opaque meshes: bones, muscles, arrows, joint centres. World-space positions, normals
-// and sRGB colours are baked per vertex on the CPU (src/render/mod.rs, `MeshVertex`).
+// and sRGB colours are baked per vertex on the CPU (`MeshVertex`, src/render/gpu_types.rs).
 
 // Vertex stage: mesh_vertex.wgsl.
 
@@ -7,14 +7,14 @@
 fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
     let base = srgb_to_linear(in.colour.rgb);
     var rgb = base;
-    if (in.colour.a >= 0.0) {
+    if (in.lit > 0.5) {
         var n = normalize(in.normal);
-        let view = normalize(globals.eye.xyz - in.world);
+        let view = normalize(globals.eye - in.world);
         // Two-sided: thin plates are lit from whichever side is seen.
         if (dot(n, view) < 0.0) {
             n = -n;
         }
-        let l = normalize(globals.light.xyz);
+        let l = normalize(globals.light);
         let key = max(dot(n, l), 0.0);
         let fill = max(dot(n, normalize(vec3<f32>(-l.x, -l.y, 0.3))), 0.0);
         let h = normalize(l + view);

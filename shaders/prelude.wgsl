@@ -1,13 +1,17 @@
 // Shared by every pipeline's shader (prepended by `shoulderlab::shaders::source`).
-// `Globals` mirrors `GLOBALS_FLOATS` in src/render/mod.rs: 24 f32.
 
+// Mirrors `Globals` in src/render/gpu_types.rs (96 bytes; tests/shaders.rs checks the
+// offsets).
 struct Globals {
     clip_from_world: mat4x4<f32>,
-    // xyz: eye position [m]; w unused.
-    eye: vec4<f32>,
-    // xyz: unit direction towards the key light; w: 1 to encode sRGB in the shader (the
-    // target is a linear-unorm format, as egui's), 0 when the target's format encodes it.
-    light: vec4<f32>,
+    // Eye position [m].
+    eye: vec3<f32>,
+    _pad0: f32,
+    // Unit direction towards the key light.
+    light: vec3<f32>,
+    // 1 to encode sRGB in the shader (the target is a linear-unorm format, as egui's), 0 when
+    // the target's format encodes it.
+    encode_srgb: f32,
 };
 
 @group(0) @binding(0) var<uniform> globals: Globals;
@@ -26,7 +30,7 @@ fn linear_to_srgb(c: vec3<f32>) -> vec3<f32> {
 
 // Linear colour → what the target wants.
 fn to_target(rgb: vec3<f32>) -> vec3<f32> {
-    if (globals.light.w > 0.5) {
+    if (globals.encode_srgb > 0.5) {
         return linear_to_srgb(rgb);
     }
     return rgb;

@@ -7,7 +7,8 @@
 /// The shared prelude.
 pub const PRELUDE: &str = include_str!("../shaders/prelude.wgsl");
 
-/// The vertex stage shared by the pipelines that draw `MeshVertex` triangles.
+/// The vertex stage shared by the pipelines that draw `MeshVertex` triangles
+/// (`shoulderlab::render::MeshVertex` mirrors its `struct MeshVertex`).
 pub const MESH_VERTEX: &str = include_str!("../shaders/mesh_vertex.wgsl");
 
 /// (pipeline name, its WGSL file's text, whether it uses [`MESH_VERTEX`]), one file per

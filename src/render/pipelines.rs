@@ -1,0 +1,398 @@
+//! The [`Renderer`]: long-lived pipelines (lit meshes, translucent surfaces, lines, and meshes
+//! drawn through everything), built once, and per-frame vertex buffers, grown as needed.
+//!
+//! In: a [`Scene`] and the target's aspect ([`Renderer::prepare`]), then a render pass or a
+//! view to draw into ([`Renderer::paint`], [`Renderer::render`]). Out: draws recorded into that
+//! pass. Vertices are baked in world space on the CPU as [`MeshVertex`] / [`LineVertex`]; the
+//! camera and light go in the [`Globals`] uniform.
+
+use super::gpu_types::{Globals, LineVertex, MeshVertex};
+use super::DEPTH_FORMAT;
+use crate::scene::{Scene, Shape};
+use std::mem::size_of;
+
+/// A vertex buffer that grows when a frame needs more.
+struct GrowBuffer {
+    label: &'static str,
+    buffer: Option<wgpu::Buffer>,
+    vertices: u32,
+}
+
+impl GrowBuffer {
+    fn new(label: &'static str) -> Self {
+        Self {
+            label,
+            buffer: None,
+            vertices: 0,
+        }
+    }
+
+    fn upload<T: bytemuck::Pod>(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, data: &[T]) {
+        self.vertices = data.len() as u32;
+        if data.is_empty() {
+            return;
+        }
+        let bytes: &[u8] = bytemuck::cast_slice(data);
+        let size = bytes.len() as u64;
+        if self.buffer.as_ref().is_none_or(|b| b.size() < size) {
+            self.buffer = Some(device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(self.label),
+                size: size.next_power_of_two().max(1024),
+                usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            }));
+        }
+        if let Some(b) = &self.buffer {
+            queue.write_buffer(b, 0, bytes);
+        }
+    }
+
+    fn draw(&self, pass: &mut wgpu::RenderPass<'_>, pipeline: &wgpu::RenderPipeline) {
+        if let (Some(b), true) = (&self.buffer, self.vertices > 0) {
+            pass.set_pipeline(pipeline);
+            pass.set_vertex_buffer(0, b.slice(..));
+            pass.draw(0..self.vertices, 0..1);
+        }
+    }
+}
+
+/// The pipelines and per-frame buffers.
+pub struct Renderer {
+    opaque: wgpu::RenderPipeline,
+    translucent: wgpu::RenderPipeline,
+    lines: wgpu::RenderPipeline,
+    through: wgpu::RenderPipeline,
+    globals: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+    opaque_vb: GrowBuffer,
+    translucent_vb: GrowBuffer,
+    line_vb: GrowBuffer,
+    through_vb: GrowBuffer,
+    /// Colour format drawn into.
+    pub format: wgpu::TextureFormat,
+    /// MSAA sample count (1 = off).
+    pub sample_count: u32,
+    clear: [f32; 4],
+}
+
+fn shader(device: &wgpu::Device, name: &str) -> wgpu::ShaderModule {
+    let text = crate::shaders::source(name).unwrap_or_default();
+    device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(name),
+        source: wgpu::ShaderSource::Wgsl(text.into()),
+    })
+}
+
+struct PipelineSpec<'a> {
+    name: &'a str,
+    shader: &'a str,
+    vertex: wgpu::VertexBufferLayout<'a>,
+    topology: wgpu::PrimitiveTopology,
+    blend: bool,
+    depth_write: bool,
+    depth_compare: wgpu::CompareFunction,
+    cull: Option<wgpu::Face>,
+}
+
+impl Renderer {
+    /// Pipelines drawing into targets of `format` with `sample_count` samples (1, or 4 for
+    /// MSAA) and a [`DEPTH_FORMAT`] depth buffer.
+    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, sample_count: u32) -> Self {
+        let bind_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("globals"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: wgpu::BufferSize::new(size_of::<Globals>() as u64),
+                },
+                count: None,
+            }],
+        });
+        let globals = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("globals"),
+            size: size_of::<Globals>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("globals"),
+            layout: &bind_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: globals.as_entire_binding(),
+            }],
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("scene"),
+            bind_group_layouts: &[Some(&bind_layout)],
+            immediate_size: 0,
+        });
+        let make = |s: PipelineSpec| {
+            let module = shader(device, s.shader);
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(s.name),
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("vs_main"),
+                    compilation_options: Default::default(),
+                    buffers: &[Some(s.vertex)],
+                },
+                primitive: wgpu::PrimitiveState {
+                    topology: s.topology,
+                    cull_mode: s.cull,
+                    ..Default::default()
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(s.depth_write),
+                    depth_compare: Some(s.depth_compare),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: wgpu::MultisampleState {
+                    count: sample_count,
+                    ..Default::default()
+                },
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some("fs_main"),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format,
+                        blend: s.blend.then_some(wgpu::BlendState::ALPHA_BLENDING),
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let opaque = make(PipelineSpec {
+            name: "opaque meshes",
+            shader: "mesh",
+            vertex: MeshVertex::layout(),
+            topology: wgpu::PrimitiveTopology::TriangleList,
+            blend: false,
+            depth_write: true,
+            depth_compare: wgpu::CompareFunction::Less,
+            cull: None,
+        });
+        let translucent = make(PipelineSpec {
+            name: "translucent surfaces",
+            shader: "translucent",
+            vertex: MeshVertex::layout(),
+            topology: wgpu::PrimitiveTopology::TriangleList,
+            blend: true,
+            depth_write: false,
+            depth_compare: wgpu::CompareFunction::Less,
+            cull: None,
+        });
+        let lines = make(PipelineSpec {
+            name: "lines",
+            shader: "line",
+            vertex: LineVertex::layout(),
+            topology: wgpu::PrimitiveTopology::LineList,
+            blend: true,
+            depth_write: true,
+            depth_compare: wgpu::CompareFunction::Less,
+            cull: None,
+        });
+        // Meshes seen through everything (joint centres inside bones): front faces only.
+        let through = make(PipelineSpec {
+            name: "meshes through bone",
+            shader: "mesh",
+            vertex: MeshVertex::layout(),
+            topology: wgpu::PrimitiveTopology::TriangleList,
+            blend: false,
+            depth_write: false,
+            depth_compare: wgpu::CompareFunction::Always,
+            cull: Some(wgpu::Face::Back),
+        });
+        Self {
+            opaque,
+            translucent,
+            lines,
+            through,
+            globals,
+            bind_group,
+            opaque_vb: GrowBuffer::new("opaque vertices"),
+            translucent_vb: GrowBuffer::new("translucent vertices"),
+            line_vb: GrowBuffer::new("line vertices"),
+            through_vb: GrowBuffer::new("through vertices"),
+            format,
+            sample_count,
+            clear: [1.0; 4],
+        }
+    }
+
+    /// Upload a scene for an image of `aspect` (width / height): the camera, and every item
+    /// baked into world-space vertices (translucent items sorted back to front).
+    pub fn prepare(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        scene: &Scene,
+        aspect: f32,
+    ) {
+        let cam = &scene.camera;
+        let eye = cam.eye();
+        let light = (glam::Vec3::new(0.35, 0.8, 0.9)
+            + (eye - glam::Vec3::from(cam.target)).normalize_or_zero() * 0.6)
+            .normalize_or(glam::Vec3::Z);
+        let globals = Globals::new(
+            cam.clip_from_world(aspect),
+            eye,
+            light,
+            self.format.is_srgb(),
+        );
+        queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&globals));
+
+        let mut opaque: Vec<MeshVertex> = Vec::new();
+        let mut through: Vec<MeshVertex> = Vec::new();
+        let mut lines: Vec<LineVertex> = Vec::new();
+        let mut translucent: Vec<(f32, Vec<MeshVertex>)> = Vec::new();
+        for item in &scene.items {
+            let colour = item.colour;
+            let lit = if item.flags.lit { 1.0 } else { 0.0 };
+            match &item.shape {
+                Shape::Mesh(mesh) => {
+                    let m = item.world_from_local;
+                    let n = glam::Mat3::from_mat4(m);
+                    let mut out = Vec::with_capacity(mesh.indices.len());
+                    let mut centre = glam::Vec3::ZERO;
+                    for &i in &mesh.indices {
+                        let i = i as usize;
+                        let (Some(p), Some(nn)) = (mesh.positions.get(i), mesh.normals.get(i))
+                        else {
+                            continue;
+                        };
+                        let p = m.transform_point3(glam::Vec3::from(*p));
+                        let nn = (n * glam::Vec3::from(*nn)).normalize_or_zero();
+                        centre += p;
+                        out.push(MeshVertex {
+                            position: p.to_array(),
+                            normal: nn.to_array(),
+                            colour,
+                            lit,
+                        });
+                    }
+                    if item.flags.translucent {
+                        let k = out.len().max(1) as f32;
+                        translucent.push(((centre / k).distance(eye), out));
+                    } else if item.flags.overlay {
+                        through.extend(out);
+                    } else {
+                        opaque.extend(out);
+                    }
+                }
+                Shape::Lines(points) => {
+                    for p in points.chunks_exact(2).flatten() {
+                        let p = item.world_from_local.transform_point3(glam::Vec3::from(*p));
+                        lines.push(LineVertex {
+                            position: p.to_array(),
+                            colour,
+                        });
+                    }
+                }
+            }
+        }
+        // Back to front; ties keep scene order, so the result is deterministic.
+        translucent.sort_by(|a, b| b.0.total_cmp(&a.0));
+        let translucent: Vec<MeshVertex> = translucent.into_iter().flat_map(|(_, v)| v).collect();
+        self.opaque_vb.upload(device, queue, &opaque);
+        self.through_vb.upload(device, queue, &through);
+        self.line_vb.upload(device, queue, &lines);
+        self.translucent_vb.upload(device, queue, &translucent);
+        self.clear = scene.background;
+    }
+
+    /// Record the prepared scene's draws into `pass` (whose targets match this renderer's
+    /// format, sample count and [`DEPTH_FORMAT`]).
+    pub fn paint(&self, pass: &mut wgpu::RenderPass<'_>) {
+        pass.set_bind_group(0, &self.bind_group, &[]);
+        self.opaque_vb.draw(pass, &self.opaque);
+        self.line_vb.draw(pass, &self.lines);
+        self.translucent_vb.draw(pass, &self.translucent);
+        self.through_vb.draw(pass, &self.through);
+    }
+
+    /// Clear `target` (and `depth`) to the scene's background and draw the prepared scene. With
+    /// MSAA, `target` is the multisampled view and `resolve` the view it resolves into.
+    pub fn render(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        target: &wgpu::TextureView,
+        resolve: Option<&wgpu::TextureView>,
+        depth: &wgpu::TextureView,
+    ) {
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("scene"),
+        });
+        self.encode(&mut encoder, target, resolve, depth);
+        queue.submit([encoder.finish()]);
+    }
+
+    /// Record a pass that clears and draws the prepared scene (as [`Renderer::render`]) into
+    /// `encoder`.
+    pub(super) fn encode(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &wgpu::TextureView,
+        resolve: Option<&wgpu::TextureView>,
+        depth: &wgpu::TextureView,
+    ) {
+        // The background is sRGB; the clear colour is in the target's encoding.
+        let lin = |c: f32| {
+            if c <= 0.04045 {
+                c / 12.92
+            } else {
+                ((c + 0.055) / 1.055).powf(2.4)
+            }
+        };
+        let b = self.clear;
+        let clear = if self.format.is_srgb() {
+            wgpu::Color {
+                r: f64::from(lin(b[0])),
+                g: f64::from(lin(b[1])),
+                b: f64::from(lin(b[2])),
+                a: f64::from(b[3]),
+            }
+        } else {
+            wgpu::Color {
+                r: f64::from(b[0]),
+                g: f64::from(b[1]),
+                b: f64::from(b[2]),
+                a: f64::from(b[3]),
+            }
+        };
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("scene"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: target,
+                depth_slice: None,
+                resolve_target: resolve,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(clear),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: depth,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Discard,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        self.paint(&mut pass);
+    }
+}
