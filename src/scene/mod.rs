@@ -12,14 +12,21 @@
 //! - Wrapping surfaces (translucent), joint centres (drawn through bone), the GH contact force as
 //!   an arrow inside the stability cone (the octagonal pyramid spanned by the eight directions
 //!   S_j = n_g + ϑ r_j d_j of MODEL.md §5.4), the hand load, the target, a floor grid.
+//!
+//! Files: the scene's types and [`build`] here; one function per kind of item in `items.rs`;
+//! what the trial gives (frame at a time, muscle values, colour ranges, bounds) in `trial.rs`;
+//! bounds and picking of a built scene in `pick.rs`.
 
 pub mod bones;
 pub mod camera;
 pub mod colormap;
 pub mod image;
+mod items;
 pub mod mesh;
 pub mod meshio;
 pub mod overlay;
+mod pick;
+mod trial;
 
 use std::sync::Arc;
 
@@ -28,11 +35,12 @@ use glam::{Mat4, Vec3 as V3};
 pub use camera::{OrbitCamera, View};
 pub use colormap::{Colormap, ColourRange, ColourSource, Rgba};
 pub use mesh::Mesh;
+pub use trial::{default_range, frame_at_time, muscle_value, trial_bounds};
 
-use crate::model::asset::{Bone, WrapKind};
+use crate::model::asset::Bone;
 use crate::model::geometry::Model;
 use crate::pipeline::Evaluation;
-use crate::solve::equilibrium::glenoid_frame;
+use items::ItemList;
 
 /// Unique id of a scene item (stable for the same model and options: bones 1–6, muscles
 /// 100 + Appendix F number, the rest after).
@@ -315,126 +323,6 @@ fn mat4(pose: &crate::math::Pose) -> Mat4 {
     ])
 }
 
-/// The frame whose sample time is nearest `time_s` (frame-exact: no interpolation).
-pub fn frame_at_time(times_s: &[f64], time_s: f64) -> Result<usize, SceneError> {
-    let (Some(first), Some(last)) = (times_s.first(), times_s.last()) else {
-        return Err(SceneError::Empty);
-    };
-    let half_step = if times_s.len() > 1 {
-        0.5 * (last - first) / (times_s.len() - 1) as f64
-    } else {
-        0.0
-    };
-    if !time_s.is_finite() || time_s < first - half_step - 1e-9 || time_s > last + half_step + 1e-9
-    {
-        return Err(SceneError::TimeOutside {
-            time_s,
-            start_s: *first,
-            end_s: *last,
-        });
-    }
-    let mut best = 0;
-    for (i, t) in times_s.iter().enumerate() {
-        if (t - time_s).abs() < (times_s[best] - time_s).abs() {
-            best = i;
-        }
-    }
-    Ok(best)
-}
-
-/// The value a muscle's colour shows, SI unit of the source, in frame `f`.
-pub fn muscle_value(src: &SceneSource, source: ColourSource, f: usize, element: usize) -> f64 {
-    let e = src.evaluation;
-    let nmfp = e.frames[f].nmfp.get(element).copied().unwrap_or(0.0);
-    let fmax = e.fmax_n.get(element).copied().unwrap_or(0.0);
-    match source {
-        ColourSource::NormalisedForce => nmfp,
-        ColourSource::Force => nmfp * fmax,
-        ColourSource::Stress => {
-            let pcsa = src.model.elements[element].pcsa_cm2;
-            if pcsa > 0.0 {
-                nmfp * fmax / pcsa
-            } else {
-                0.0
-            }
-        }
-        ColourSource::Length => e.geometry[f].paths[element].length,
-    }
-}
-
-/// The range a source's colours span by default: nMFP 0–50 %; force, stress and length from
-/// the trial's own extremes over solved frames.
-pub fn default_range(src: &SceneSource, source: ColourSource) -> ColourRange {
-    if source == ColourSource::NormalisedForce {
-        return ColourRange::NMFP_DEFAULT;
-    }
-    let e = src.evaluation;
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for f in 0..e.frames.len() {
-        if source != ColourSource::Length && !e.frames[f].status.is_solved() {
-            continue;
-        }
-        for i in 0..src.model.elements.len() {
-            let x = muscle_value(src, source, f, i);
-            if x.is_finite() {
-                lo = lo.min(x);
-                hi = hi.max(x);
-            }
-        }
-    }
-    if !(lo.is_finite() && hi > lo) {
-        return ColourRange { lo: 0.0, hi: 1.0 };
-    }
-    match source {
-        ColourSource::Length => ColourRange { lo, hi },
-        _ => ColourRange { lo: 0.0, hi },
-    }
-}
-
-/// Bounds of the skeleton over the whole trial [m] (joint centres, grip, thorax landmarks,
-/// target), so that a camera fitted to them stays still through an image sequence.
-pub fn trial_bounds(src: &SceneSource) -> (V3, V3) {
-    let m = src.model;
-    let marks = [
-        (Bone::Thorax, "C7"),
-        (Bone::Thorax, "IJ"),
-        (Bone::Thorax, "PX"),
-        (Bone::Thorax, "T8"),
-        (Bone::Scapula, "AI"),
-        (Bone::Scapula, "ACJ"),
-        (Bone::Humerus, "GH"),
-        (Bone::Humerus, "EJC"),
-        (Bone::Hand, "WJC"),
-        (Bone::Hand, "grip"),
-    ];
-    let mut lo = V3::splat(f32::INFINITY);
-    let mut hi = V3::splat(f32::NEG_INFINITY);
-    for g in &src.evaluation.geometry {
-        for (bone, name) in marks {
-            if let Some(p) = m.landmark(bone, name) {
-                let q = v(g.poses.get(bone).apply(&p));
-                lo = lo.min(q);
-                hi = hi.max(q);
-            }
-        }
-    }
-    if let Some(t) = src.evaluation.target_point {
-        lo = lo.min(v(t));
-        hi = hi.max(v(t));
-    }
-    if !lo.is_finite() {
-        return (V3::ZERO, V3::ONE);
-    }
-    // Room for the other shoulder's half of the thorax, and the bone surfaces.
-    let pad = 0.06 * m.scale as f32;
-    (lo - V3::splat(pad), hi + V3::splat(pad))
-}
-
-/// Muscle tube radius [m] for an element of PCSA `pcsa_cm2` (thicker for bigger muscles).
-fn muscle_radius(pcsa_cm2: f64, scale: f64, width: f32) -> f32 {
-    ((0.0022 + 0.001 * pcsa_cm2.max(0.0).sqrt()) * scale) as f32 * width
-}
-
 /// Build the scene at the sample nearest `time_s`.
 pub fn build_at_time(
     src: &SceneSource,
@@ -445,7 +333,7 @@ pub fn build_at_time(
     build(src, f, options)
 }
 
-/// Build the scene of frame `f` (0-based).
+/// Build the scene of frame `f` (0-based; past the end: the last frame).
 pub fn build(src: &SceneSource, f: usize, options: &SceneOptions) -> Result<Scene, SceneError> {
     let e = src.evaluation;
     let m = src.model;
@@ -457,7 +345,6 @@ pub fn build(src: &SceneSource, f: usize, options: &SceneOptions) -> Result<Scen
     let geo = &e.geometry[f];
     let result = &e.frames[f];
     let solved = result.status.is_solved();
-    let mut items: Vec<Item> = Vec::new();
     let mut warnings = Vec::new();
     if !solved {
         warnings.push(format!(
@@ -468,340 +355,41 @@ pub fn build(src: &SceneSource, f: usize, options: &SceneOptions) -> Result<Scen
         ));
     }
 
-    // Bones.
-    for (k, bone) in Bone::ALL.iter().enumerate() {
-        if let Some(mesh) = src.bones.get(*bone) {
-            items.push(Item {
-                id: ItemId(1 + k as u32),
-                kind: ItemKind::Bone(*bone),
-                name: format!("{bone:?}").to_lowercase(),
-                shape: Shape::Mesh(mesh.clone()),
-                world_from_local: mat4(geo.poses.get(*bone)),
-                colour: BONE,
-                flags: Flags {
-                    lit: true,
-                    pickable: true,
-                    ..Flags::default()
-                },
-                value: None,
-            });
-        }
-    }
-
-    // Muscles.
     let range = options
         .range
         .unwrap_or_else(|| default_range(src, options.colour_by));
-    let mut labels = Vec::new();
-    for (i, el) in m.elements.iter().enumerate() {
-        let Some(path) = geo.paths.get(i) else {
-            continue;
-        };
-        let pts: Vec<V3> = path.points.iter().map(|p| v(p.p)).collect();
-        let radius = muscle_radius(el.pcsa_cm2, m.scale, options.muscle_width);
-        let value = muscle_value(src, options.colour_by, f, i);
-        let needs_solution = options.colour_by != ColourSource::Length;
-        let mut colour = if needs_solution && !solved {
-            UNSOLVED
-        } else {
-            options.colormap.at(range.normalise(value))
-        };
-        if let Some((_, c)) = options
-            .colour_overrides
-            .iter()
-            .find(|(n, _)| *n == el.number)
-        {
-            colour = *c;
-        }
-        let highlighted = options.highlight == Some(el.number);
-        let mesh = mesh::tube(&pts, if highlighted { radius * 1.6 } else { radius }, 8);
-        let id = ItemId(100 + el.number as u32);
-        if options.labels {
-            if let Some(mid) = pts.get(pts.len() / 2) {
-                labels.push(Label {
-                    text: el.name.clone(),
-                    anchor: mid.to_array(),
-                    item: id,
-                });
-            }
-        }
-        items.push(Item {
-            id,
-            kind: ItemKind::Muscle(el.number),
-            name: el.name.clone(),
-            shape: Shape::Mesh(Arc::new(mesh)),
-            world_from_local: Mat4::IDENTITY,
-            colour: if highlighted { HIGHLIGHT } else { colour },
-            flags: Flags {
-                lit: true,
-                pickable: true,
-                highlighted,
-                ..Flags::default()
-            },
-            value: (!needs_solution || solved).then_some(value),
-        });
-    }
-
-    let mut next_id = 200u32;
-    let mut push = |items: &mut Vec<Item>, kind: ItemKind, name: &str, mesh: Mesh, colour: Rgba| {
-        let translucent = colour[3] < 1.0;
-        items.push(Item {
-            id: ItemId(next_id),
-            kind,
-            name: name.to_string(),
-            shape: Shape::Mesh(Arc::new(mesh)),
-            world_from_local: Mat4::IDENTITY,
-            colour,
-            flags: Flags {
-                translucent,
-                lit: true,
-                pickable: !translucent,
-                ..Flags::default()
-            },
-            value: None,
-        });
-        next_id += 1;
-    };
-
-    // Wrapping surfaces (in their bones' frames).
+    let mut out = ItemList::new();
+    items::bones(src, geo, &mut out);
+    items::muscles(src, f, solved, range, options, &mut out);
     if options.wrap_surfaces {
-        for (k, w) in m.wraps.iter().enumerate() {
-            let pose = geo.poses.get(w.bone);
-            let c = v(pose.apply(&w.centre));
-            let r = w.radius as f32;
-            let mesh = match w.kind {
-                WrapKind::Sphere => mesh::sphere(c, r, 16, 24),
-                WrapKind::Cylinder => {
-                    let a = v(pose.rot * w.axis).normalize_or(V3::Z);
-                    // Long enough to show the contact region: the ribcage spans the thorax,
-                    // the elbow cylinder the condyles.
-                    let half = if w.bone == Bone::Thorax { 0.13 } else { 0.03 } * m.scale as f32;
-                    mesh::cylinder(c - a * half, c + a * half, r, 32)
-                }
-            };
-            push(&mut items, ItemKind::WrapSurface(k), &w.name, mesh, WRAP);
-        }
+        items::wrap_surfaces(m, geo, &mut out);
     }
-
-    // Joint centres, drawn through the bones that hide them.
     if options.joint_centres {
-        let joints: [(&'static str, Bone, &str); 5] = [
-            ("SCJ", Bone::Clavicle, "SCJ"),
-            ("ACJ", Bone::Clavicle, "ACJ"),
-            ("GH", Bone::Humerus, "GH"),
-            ("EJC", Bone::Humerus, "EJC"),
-            ("WJC", Bone::Forearm, "WJC"),
-        ];
-        for (name, bone, lm) in joints {
-            if let Some(p) = m.landmark(bone, lm) {
-                let c = v(geo.poses.get(bone).apply(&p));
-                let mesh = mesh::sphere(c, 0.005 * m.scale as f32, 6, 10);
-                push(&mut items, ItemKind::JointCentre(name), name, mesh, JOINT);
-                if let Some(last) = items.last_mut() {
-                    last.flags.overlay = true;
-                }
-            }
-        }
+        items::joint_centres(m, geo, &mut out);
     }
-
-    // GH contact force inside the stability cone (MODEL.md §5.4).
     if options.contact_force {
-        let g = glenoid_frame(m, geo, src.stability_multiplier);
-        if let Some(gc) = m.landmark(Bone::Scapula, "glenoid_centre") {
-            let apex = v(geo.poses.get(Bone::Scapula).apply(&gc));
-            let len = 0.07 * m.scale as f32;
-            let base: Vec<V3> = g
-                .directions
-                .iter()
-                .map(|d| apex + v(*d).normalize_or(V3::X) * len)
-                .collect();
-            push(
-                &mut items,
-                ItemKind::StabilityCone,
-                "GH stability cone",
-                pyramid(apex, &base),
-                CONE,
-            );
-            let [c, s, a] = result.gh_force_glenoid;
-            let force = g.compression * c + g.superior * s + g.anterior * a;
-            let magnitude = force.norm() as f32;
-            if solved && magnitude > 1e-6 {
-                // 1 kN ↦ 6 cm, at most the cone's depth × 1.4.
-                let l = (magnitude * 6e-5).min(len * 1.4).max(0.01);
-                let tip = apex + v(force / force.norm()) * l;
-                push(
-                    &mut items,
-                    ItemKind::ContactForce,
-                    &format!("GH contact force {magnitude:.0} N"),
-                    mesh::arrow(apex, tip, 0.0025 * m.scale as f32, 10),
-                    CONTACT,
-                );
-            }
-        }
+        items::contact_force(src, geo, result, solved, &mut out);
     }
-
-    // Hand load (down from the grip) and target.
     if options.load_and_target {
-        let load_kg = e.summary.load_kg;
-        if let Some(grip) = m.landmark(Bone::Hand, "grip") {
-            let g = v(geo.poses.get(Bone::Hand).apply(&grip));
-            if load_kg > 0.0 {
-                // 10 N ↦ 4 cm.
-                let l = (load_kg as f32 * 9.81 * 0.004).clamp(0.015, 0.3);
-                push(
-                    &mut items,
-                    ItemKind::HandLoad,
-                    &format!("hand load {load_kg:.2} kg"),
-                    mesh::arrow(g, g - V3::Z * l, 0.003 * m.scale as f32, 10),
-                    LOAD,
-                );
-            }
-        }
-        if let Some(t) = e.target_point {
-            push(
-                &mut items,
-                ItemKind::Target,
-                "target",
-                mesh::sphere(v(t), 0.015 * m.scale as f32, 10, 16),
-                TARGET,
-            );
-        }
+        items::hand_load(src, geo, &mut out);
+        items::target(src, &mut out);
     }
-
-    // Floor grid: the seat plane (z = 0), 10 cm squares.
     if options.floor {
-        let mut lines = Vec::new();
-        let (lo, hi) = (-0.3f32, 0.7f32);
-        let mut x = lo;
-        while x <= hi + 1e-4 {
-            lines.push([x, lo, 0.0]);
-            lines.push([x, hi, 0.0]);
-            lines.push([lo, x, 0.0]);
-            lines.push([hi, x, 0.0]);
-            x += 0.1;
-        }
-        items.push(Item {
-            id: ItemId(next_id),
-            kind: ItemKind::Floor,
-            name: "floor".into(),
-            shape: Shape::Lines(lines),
-            world_from_local: Mat4::IDENTITY,
-            colour: FLOOR,
-            flags: Flags::default(),
-            value: None,
-        });
+        items::floor(&mut out);
     }
 
     let camera = options.camera.unwrap_or_else(|| {
         let (lo, hi) = trial_bounds(src);
         OrbitCamera::fit(options.view, lo, hi, options.aspect)
     });
-    let factor = options.colour_by.display_factor();
     Ok(Scene {
-        items,
+        items: out.items,
         camera,
-        labels,
-        legend: Legend {
-            title: options.colour_by.title().to_string(),
-            colormap: options.colormap,
-            lo: range.lo * factor,
-            hi: range.hi * factor,
-        },
+        labels: out.labels,
+        legend: items::legend(options, range),
         background: BACKGROUND,
         frame: f,
         time_s: e.times_s[f],
         warnings,
     })
-}
-
-/// An open pyramid (apex and a closed base loop), both faces.
-fn pyramid(apex: V3, base: &[V3]) -> Mesh {
-    let mut m = Mesh::default();
-    let n = base.len();
-    for i in 0..n {
-        let (a, b) = (base[i], base[(i + 1) % n]);
-        let normal = (a - apex).cross(b - apex).normalize_or(V3::Z);
-        let k = m.positions.len() as u32;
-        for p in [apex, a, b] {
-            m.positions.push(p.to_array());
-            m.normals.push(normal.to_array());
-        }
-        m.indices.extend_from_slice(&[k, k + 1, k + 2]);
-    }
-    m
-}
-
-impl Scene {
-    /// Bounds of every mesh item in the lab [m] (None for an empty scene).
-    pub fn bounds(&self) -> Option<(V3, V3)> {
-        let mut out: Option<(V3, V3)> = None;
-        for item in &self.items {
-            if let Shape::Mesh(mesh) = &item.shape {
-                for p in &mesh.positions {
-                    let q = item.world_from_local.transform_point3(V3::from(*p));
-                    out = Some(match out {
-                        None => (q, q),
-                        Some((lo, hi)) => (lo.min(q), hi.max(q)),
-                    });
-                }
-            }
-        }
-        out
-    }
-
-    /// The item with id `id`.
-    pub fn item(&self, id: ItemId) -> Option<&Item> {
-        self.items.iter().find(|i| i.id == id)
-    }
-
-    /// The nearest pickable item hit by a ray (origin, direction) in the lab frame, and the hit
-    /// distance [m] (Möller–Trumbore ray–triangle tests).
-    pub fn pick_ray(&self, origin: V3, dir: V3) -> Option<(ItemId, f32)> {
-        let mut best: Option<(ItemId, f32)> = None;
-        for item in self.items.iter().filter(|i| i.flags.pickable) {
-            let Shape::Mesh(mesh) = &item.shape else {
-                continue;
-            };
-            let inv = item.world_from_local.inverse();
-            let o = inv.transform_point3(origin);
-            let d = inv.transform_vector3(dir);
-            for t in mesh.indices.chunks_exact(3) {
-                let [a, b, c] = [t[0], t[1], t[2]].map(|i| V3::from(mesh.positions[i as usize]));
-                if let Some(s) = ray_triangle(o, d, a, b, c) {
-                    if best.is_none_or(|(_, bs)| s < bs) {
-                        best = Some((item.id, s));
-                    }
-                }
-            }
-        }
-        best
-    }
-
-    /// The pickable item under pixel (x, y) of a `width` × `height` view of this scene.
-    pub fn pick(&self, x: f32, y: f32, width: f32, height: f32) -> Option<ItemId> {
-        let (o, d) = self.camera.ray(x, y, width, height);
-        self.pick_ray(o, d).map(|(id, _)| id)
-    }
-}
-
-fn ray_triangle(o: V3, d: V3, a: V3, b: V3, c: V3) -> Option<f32> {
-    let (e1, e2) = (b - a, c - a);
-    let p = d.cross(e2);
-    let det = e1.dot(p);
-    if det.abs() < 1e-12 {
-        return None;
-    }
-    let inv = 1.0 / det;
-    let s = o - a;
-    let u = s.dot(p) * inv;
-    if !(0.0..=1.0).contains(&u) {
-        return None;
-    }
-    let q = s.cross(e1);
-    let w = d.dot(q) * inv;
-    if w < 0.0 || u + w > 1.0 {
-        return None;
-    }
-    let t = e2.dot(q) * inv;
-    (t > 0.0).then_some(t)
 }

@@ -1,0 +1,324 @@
+//! The items of one frame's scene, one function per kind, in drawing order: bones, muscles,
+//! wrapping surfaces, joint centres, the GH contact force in its stability cone, the hand
+//! load, the target, the floor grid; and the legend.
+//!
+//! In: a [`SceneSource`], the frame's [`GeometryFrame`] and [`FrameResult`], the
+//! [`SceneOptions`]. Out: [`Item`]s (and muscle [`Label`]s) appended to an [`ItemList`].
+//! Ids: bones 1–6, muscles 100 + Appendix F number, everything after the muscles from 200 in
+//! the order pushed.
+
+use std::sync::Arc;
+
+use glam::{Mat4, Vec3 as V3};
+
+use super::trial::muscle_value;
+use super::{
+    mat4, mesh, v, ColourRange, ColourSource, Flags, Item, ItemId, ItemKind, Label, Legend, Mesh,
+    Rgba, SceneOptions, SceneSource, Shape, BONE, CONE, CONTACT, FLOOR, HIGHLIGHT, JOINT, LOAD,
+    TARGET, UNSOLVED, WRAP,
+};
+use crate::model::asset::{Bone, WrapKind};
+use crate::model::geometry::{GeometryFrame, Model};
+use crate::pipeline::FrameResult;
+use crate::solve::equilibrium::glenoid_frame;
+
+/// The items built so far, and the id of the next item after the muscles.
+pub(super) struct ItemList {
+    /// Items in drawing order.
+    pub items: Vec<Item>,
+    /// Muscle labels (when asked for).
+    pub labels: Vec<Label>,
+    next_id: u32,
+}
+
+impl ItemList {
+    pub fn new() -> Self {
+        Self {
+            items: Vec::new(),
+            labels: Vec::new(),
+            next_id: 200,
+        }
+    }
+
+    /// Push a lit mesh in lab coordinates with the next id; translucent (and not pickable)
+    /// when `colour`'s alpha is below 1.
+    fn push_mesh(&mut self, kind: ItemKind, name: &str, mesh: Mesh, colour: Rgba) -> &mut Item {
+        let translucent = colour[3] < 1.0;
+        self.items.push(Item {
+            id: ItemId(self.next_id),
+            kind,
+            name: name.to_string(),
+            shape: Shape::Mesh(Arc::new(mesh)),
+            world_from_local: Mat4::IDENTITY,
+            colour,
+            flags: Flags {
+                translucent,
+                lit: true,
+                pickable: !translucent,
+                ..Flags::default()
+            },
+            value: None,
+        });
+        self.next_id += 1;
+        let last = self.items.len() - 1;
+        &mut self.items[last]
+    }
+}
+
+/// Muscle tube radius [m] for an element of PCSA `pcsa_cm2` (thicker for bigger muscles).
+fn muscle_radius(pcsa_cm2: f64, scale: f64, width: f32) -> f32 {
+    ((0.0022 + 0.001 * pcsa_cm2.max(0.0).sqrt()) * scale) as f32 * width
+}
+
+/// The bones' meshes in their poses.
+pub(super) fn bones(src: &SceneSource, geo: &GeometryFrame, out: &mut ItemList) {
+    for (k, bone) in Bone::ALL.iter().enumerate() {
+        if let Some(mesh) = src.bones.get(*bone) {
+            out.items.push(Item {
+                id: ItemId(1 + k as u32),
+                kind: ItemKind::Bone(*bone),
+                name: format!("{bone:?}").to_lowercase(),
+                shape: Shape::Mesh(mesh.clone()),
+                world_from_local: mat4(geo.poses.get(*bone)),
+                colour: BONE,
+                flags: Flags {
+                    lit: true,
+                    pickable: true,
+                    ..Flags::default()
+                },
+                value: None,
+            });
+        }
+    }
+}
+
+/// Each muscle element's wrapped path (MODEL.md §4.4–4.5) as a tube coloured by
+/// `options.colour_by` over `range` (grey in an unsolved frame `f`), and its label.
+pub(super) fn muscles(
+    src: &SceneSource,
+    f: usize,
+    solved: bool,
+    range: ColourRange,
+    options: &SceneOptions,
+    out: &mut ItemList,
+) {
+    let m = src.model;
+    let geo = &src.evaluation.geometry[f];
+    for (i, el) in m.elements.iter().enumerate() {
+        let Some(path) = geo.paths.get(i) else {
+            continue;
+        };
+        let pts: Vec<V3> = path.points.iter().map(|p| v(p.p)).collect();
+        let radius = muscle_radius(el.pcsa_cm2, m.scale, options.muscle_width);
+        let value = muscle_value(src, options.colour_by, f, i);
+        let needs_solution = options.colour_by != ColourSource::Length;
+        let mut colour = if needs_solution && !solved {
+            UNSOLVED
+        } else {
+            options.colormap.at(range.normalise(value))
+        };
+        if let Some((_, c)) = options
+            .colour_overrides
+            .iter()
+            .find(|(n, _)| *n == el.number)
+        {
+            colour = *c;
+        }
+        let highlighted = options.highlight == Some(el.number);
+        let mesh = mesh::tube(&pts, if highlighted { radius * 1.6 } else { radius }, 8);
+        let id = ItemId(100 + el.number as u32);
+        if options.labels {
+            if let Some(mid) = pts.get(pts.len() / 2) {
+                out.labels.push(Label {
+                    text: el.name.clone(),
+                    anchor: mid.to_array(),
+                    item: id,
+                });
+            }
+        }
+        out.items.push(Item {
+            id,
+            kind: ItemKind::Muscle(el.number),
+            name: el.name.clone(),
+            shape: Shape::Mesh(Arc::new(mesh)),
+            world_from_local: Mat4::IDENTITY,
+            colour: if highlighted { HIGHLIGHT } else { colour },
+            flags: Flags {
+                lit: true,
+                pickable: true,
+                highlighted,
+                ..Flags::default()
+            },
+            value: (!needs_solution || solved).then_some(value),
+        });
+    }
+}
+
+/// The wrapping surfaces, translucent, in their bones' poses.
+pub(super) fn wrap_surfaces(m: &Model, geo: &GeometryFrame, out: &mut ItemList) {
+    for (k, w) in m.wraps.iter().enumerate() {
+        let pose = geo.poses.get(w.bone);
+        let c = v(pose.apply(&w.centre));
+        let r = w.radius as f32;
+        let mesh = match w.kind {
+            WrapKind::Sphere => mesh::sphere(c, r, 16, 24),
+            WrapKind::Cylinder => {
+                let a = v(pose.rot * w.axis).normalize_or(V3::Z);
+                // Long enough to show the contact region: the ribcage spans the thorax,
+                // the elbow cylinder the condyles.
+                let half = if w.bone == Bone::Thorax { 0.13 } else { 0.03 } * m.scale as f32;
+                mesh::cylinder(c - a * half, c + a * half, r, 32)
+            }
+        };
+        out.push_mesh(ItemKind::WrapSurface(k), &w.name, mesh, WRAP);
+    }
+}
+
+/// The joint centres, drawn through the bones that hide them.
+pub(super) fn joint_centres(m: &Model, geo: &GeometryFrame, out: &mut ItemList) {
+    let joints: [(&'static str, Bone, &str); 5] = [
+        ("SCJ", Bone::Clavicle, "SCJ"),
+        ("ACJ", Bone::Clavicle, "ACJ"),
+        ("GH", Bone::Humerus, "GH"),
+        ("EJC", Bone::Humerus, "EJC"),
+        ("WJC", Bone::Forearm, "WJC"),
+    ];
+    for (name, bone, lm) in joints {
+        if let Some(p) = m.landmark(bone, lm) {
+            let c = v(geo.poses.get(bone).apply(&p));
+            let mesh = mesh::sphere(c, 0.005 * m.scale as f32, 6, 10);
+            out.push_mesh(ItemKind::JointCentre(name), name, mesh, JOINT)
+                .flags
+                .overlay = true;
+        }
+    }
+}
+
+/// The GH stability cone — the octagonal pyramid spanned by the eight directions
+/// S_j = n_g + ϑ r_j d_j (MODEL.md §5.4) — and, in a solved frame, the contact force as an
+/// arrow from its apex.
+pub(super) fn contact_force(
+    src: &SceneSource,
+    geo: &GeometryFrame,
+    result: &FrameResult,
+    solved: bool,
+    out: &mut ItemList,
+) {
+    let m = src.model;
+    let g = glenoid_frame(m, geo, src.stability_multiplier);
+    let Some(gc) = m.landmark(Bone::Scapula, "glenoid_centre") else {
+        return;
+    };
+    let apex = v(geo.poses.get(Bone::Scapula).apply(&gc));
+    let len = 0.07 * m.scale as f32;
+    let base: Vec<V3> = g
+        .directions
+        .iter()
+        .map(|d| apex + v(*d).normalize_or(V3::X) * len)
+        .collect();
+    out.push_mesh(
+        ItemKind::StabilityCone,
+        "GH stability cone",
+        pyramid(apex, &base),
+        CONE,
+    );
+    let [c, s, a] = result.gh_force_glenoid;
+    let force = g.compression * c + g.superior * s + g.anterior * a;
+    let magnitude = force.norm() as f32;
+    if solved && magnitude > 1e-6 {
+        // 1 kN ↦ 6 cm, at most the cone's depth × 1.4.
+        let l = (magnitude * 6e-5).min(len * 1.4).max(0.01);
+        let tip = apex + v(force / force.norm()) * l;
+        out.push_mesh(
+            ItemKind::ContactForce,
+            &format!("GH contact force {magnitude:.0} N"),
+            mesh::arrow(apex, tip, 0.0025 * m.scale as f32, 10),
+            CONTACT,
+        );
+    }
+}
+
+/// The hand load as an arrow down from the grip (when there is a load).
+pub(super) fn hand_load(src: &SceneSource, geo: &GeometryFrame, out: &mut ItemList) {
+    let m = src.model;
+    let load_kg = src.evaluation.summary.load_kg;
+    let Some(grip) = m.landmark(Bone::Hand, "grip") else {
+        return;
+    };
+    let g = v(geo.poses.get(Bone::Hand).apply(&grip));
+    if load_kg > 0.0 {
+        // 10 N ↦ 4 cm.
+        let l = (load_kg as f32 * 9.81 * 0.004).clamp(0.015, 0.3);
+        out.push_mesh(
+            ItemKind::HandLoad,
+            &format!("hand load {load_kg:.2} kg"),
+            mesh::arrow(g, g - V3::Z * l, 0.003 * m.scale as f32, 10),
+            LOAD,
+        );
+    }
+}
+
+/// The reach target, a translucent sphere (when the trial has one).
+pub(super) fn target(src: &SceneSource, out: &mut ItemList) {
+    if let Some(t) = src.evaluation.target_point {
+        out.push_mesh(
+            ItemKind::Target,
+            "target",
+            mesh::sphere(v(t), 0.015 * src.model.scale as f32, 10, 16),
+            TARGET,
+        );
+    }
+}
+
+/// The floor grid: the seat plane (z = 0), 10 cm squares, unlit lines. It takes the next id
+/// without consuming it (it is the last item).
+pub(super) fn floor(out: &mut ItemList) {
+    let mut lines = Vec::new();
+    let (lo, hi) = (-0.3f32, 0.7f32);
+    let mut x = lo;
+    while x <= hi + 1e-4 {
+        lines.push([x, lo, 0.0]);
+        lines.push([x, hi, 0.0]);
+        lines.push([lo, x, 0.0]);
+        lines.push([hi, x, 0.0]);
+        x += 0.1;
+    }
+    out.items.push(Item {
+        id: ItemId(out.next_id),
+        kind: ItemKind::Floor,
+        name: "floor".into(),
+        shape: Shape::Lines(lines),
+        world_from_local: Mat4::IDENTITY,
+        colour: FLOOR,
+        flags: Flags::default(),
+        value: None,
+    });
+}
+
+/// The muscle colour legend for `range` (SI unit of the source), in the display unit.
+pub(super) fn legend(options: &SceneOptions, range: ColourRange) -> Legend {
+    let factor = options.colour_by.display_factor();
+    Legend {
+        title: options.colour_by.title().to_string(),
+        colormap: options.colormap,
+        lo: range.lo * factor,
+        hi: range.hi * factor,
+    }
+}
+
+/// An open pyramid (apex and a closed base loop), both faces.
+fn pyramid(apex: V3, base: &[V3]) -> Mesh {
+    let mut m = Mesh::default();
+    let n = base.len();
+    for i in 0..n {
+        let (a, b) = (base[i], base[(i + 1) % n]);
+        let normal = (a - apex).cross(b - apex).normalize_or(V3::Z);
+        let k = m.positions.len() as u32;
+        for p in [apex, a, b] {
+            m.positions.push(p.to_array());
+            m.normals.push(normal.to_array());
+        }
+        m.indices.extend_from_slice(&[k, k + 1, k + 2]);
+    }
+    m
+}
