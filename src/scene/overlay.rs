@@ -3,7 +3,7 @@
 //! lower case is drawn as capitals). The app draws the same annotations with its own text.
 
 use super::image::RgbaImage;
-use super::{Legend, Scene};
+use super::types::{Legend, Scene};
 
 /// Glyph rows, top to bottom, 5 bits each (bit 4 = leftmost column).
 fn glyph(c: char) -> [u8; 7] {
