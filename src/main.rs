@@ -43,7 +43,10 @@ enum Command {
     Render(Box<cli::render::RenderArgs>),
     /// Fit the dissertation's effort models to a user's rated trials (CSV).
     FitEffort(cli::fit_effort::FitEffortArgs),
-    /// Compare model trials with EMG (MODEL.md §7): on/off concordance and correlations.
+    /// The built-in model as tables (elements; the equilibrium system's unknowns and rows),
+    /// as docs/model.md embeds them.
+    Describe(cli::describe::DescribeArgs),
+    /// Compare model trials with EMG (docs/model.md §7): on/off concordance and correlations.
     Evaluate(cli::evaluate::EvaluateArgs),
     /// Regenerate the model asset from ../shared/reference (or --reference DIR).
     #[cfg(feature = "derive")]
@@ -83,6 +86,7 @@ fn run() -> Result<()> {
         #[cfg(feature = "gui")]
         Some(Command::Render(a)) => cli::render::render(&a),
         Some(Command::FitEffort(a)) => cli::fit_effort::fit_effort(&a),
+        Some(Command::Describe(a)) => cli::describe::describe(&a),
         Some(Command::Evaluate(a)) => cli::evaluate::evaluate(&a),
         #[cfg(feature = "derive")]
         Some(Command::DeriveAsset(a)) => cli::derive_asset::derive(&a),

@@ -1,4 +1,4 @@
-//! The layout of the shoulder's equilibrium system (MODEL.md §5.1–§5.2): which column of A is
+//! The layout of the shoulder's equilibrium system (docs/model.md §5.1–§5.2): which column of A is
 //! which unknown and which row is which equation, stated once.
 //!
 //! In: nothing. Out: [`Unknown`] and [`Row`] with their indices (`const fn index`) and the
@@ -38,7 +38,7 @@ impl Axis {
     }
 }
 
-/// The three joints whose contact forces are unknowns (spherical joints, MODEL.md §5.1).
+/// The three joints whose contact forces are unknowns (spherical joints, docs/model.md §5.1).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Joint {
     /// Glenohumeral: G, the force of the scapula on the humerus.
@@ -114,10 +114,10 @@ impl StContact {
     }
 }
 
-/// Number of GH stability directions S_j (MODEL.md §5.4: one every 45°).
+/// Number of GH stability directions S_j (docs/model.md §5.4: one every 45°).
 pub const N_STABILITY: usize = 8;
 
-/// One column of A: one unknown of the force distribution problem (MODEL.md §5.1).
+/// One column of A: one unknown of the force distribution problem (docs/model.md §5.1).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Unknown {
     /// Muscle element force f_{i+1} [N], tension along the path; `i` = Appendix F number − 1,
@@ -174,6 +174,44 @@ impl Unknown {
         })
     }
 
+    /// What the unknown is, with its unit (docs/model.md §5.1), for the generated tables.
+    pub fn meaning(self) -> String {
+        match self {
+            Unknown::Muscle(i) => match ELEMENT_NAMES.get(i) {
+                Some(name) => format!("force of {name} (element {}) along its path [N]", i + 1),
+                None => format!("force of element {} [N]", i + 1),
+            },
+            Unknown::Ligament(l) => format!("{} ligament force [N]", l.name()),
+            Unknown::Contact(j, a) => {
+                let what = match j {
+                    Joint::Gh => "GH contact G: scapula on humerus",
+                    Joint::Ac => "AC contact A: clavicle on scapula",
+                    Joint::Sc => "SC contact S: thorax on clavicle",
+                };
+                format!("{what}, lab {} [N]", a.name())
+            }
+            Unknown::Scapulothoracic(c) => format!(
+                "{} scapulothoracic contact, along the outward ribcage normal [N]",
+                c.name()
+            ),
+            Unknown::Stability(j) => format!(
+                "GH stability coefficient c_{} (direction S_{} of the cone) [N]",
+                j + 1,
+                j + 1
+            ),
+        }
+    }
+
+    /// Its bounds as the force problem sets them (docs/model.md §5.3).
+    pub const fn bounds(self) -> &'static str {
+        match self {
+            Unknown::Muscle(_) => "0 ≤ f ≤ σ·PCSA·k_S·s",
+            Unknown::Ligament(_) => "= 0 (inactive)",
+            Unknown::Contact(..) => "free",
+            Unknown::Scapulothoracic(_) | Unknown::Stability(_) => "≥ 0",
+        }
+    }
+
     /// The column's name, as `run --dump-system` writes it: `f_01_<element>`, `lig_conoid`,
     /// `gh_x`, `st_superior`, `c_1`.
     pub fn name(self) -> String {
@@ -190,7 +228,7 @@ impl Unknown {
     }
 }
 
-/// Number of unknowns (MODEL.md §5.1).
+/// Number of unknowns (docs/model.md §5.1).
 pub const N_UNKNOWNS: usize = FIRST_STABILITY + N_STABILITY;
 /// First ligament unknown.
 pub const LIGAMENTS: usize = Unknown::Ligament(Ligament::Conoid).index();
@@ -205,7 +243,7 @@ pub const ST: usize = Unknown::Scapulothoracic(StContact::Superior).index();
 /// First stability coefficient.
 pub const STAB: usize = Unknown::Stability(0).index();
 
-/// A vector equation of the system: three rows, x, y, z in the lab frame (MODEL.md §5.2).
+/// A vector equation of the system: three rows, x, y, z in the lab frame (docs/model.md §5.2).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Equation {
     /// Whole arm (humerus, forearm, hand) force balance.
@@ -236,6 +274,22 @@ impl Equation {
         Equation::Stability,
     ];
 
+    /// The equation in the notation of the module docs (docs/model.md §5.2), for the generated
+    /// tables of `shoulderlab describe`.
+    pub const fn statement(self) -> &'static str {
+        match self {
+            Equation::ArmForce => "Σ f_i F_i^arm + G = F_shoulder",
+            Equation::ArmTorque => "Σ f_i M_i^arm(GH) = M_shoulder",
+            Equation::ScapulaForce => "Σ f_i F_i^scap − G + A + Σ_k n_k N_k = 0",
+            Equation::ScapulaTorque => {
+                "Σ f_i M_i^scap(ACJ) − (GH − ACJ) × G + Σ_k (P_k − ACJ) × N_k n_k = 0"
+            }
+            Equation::ClavicleForce => "Σ f_i F_i^clav − A + S = 0",
+            Equation::ClavicleTorque => "Σ f_i M_i^clav(SCJ) − (ACJ − SCJ) × A = 0",
+            Equation::Stability => "J_gh − Σ c_j S_j = 0, J_gh = −G",
+        }
+    }
+
     /// The names of its x, y, z rows.
     const fn row_names(self) -> [&'static str; 3] {
         match self {
@@ -254,7 +308,7 @@ impl Equation {
     }
 }
 
-/// One row of A: one scalar equilibrium equation (MODEL.md §5.2).
+/// One row of A: one scalar equilibrium equation (docs/model.md §5.2).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Row {
     /// Elbow flexion: Σ f_i e_i = τ_elbow.
@@ -284,6 +338,14 @@ impl Row {
         }
     }
 
+    /// The equation this row is a component of (docs/model.md §5.2).
+    pub const fn statement(self) -> &'static str {
+        match self {
+            Row::ElbowFlexion => "Σ f_i e_i = τ_elbow",
+            Row::Component(e, _) => e.statement(),
+        }
+    }
+
     /// The row's name, for messages (infeasible rows are reported by it).
     pub const fn name(self) -> &'static str {
         match self {
@@ -293,7 +355,7 @@ impl Row {
     }
 }
 
-/// Number of equality rows (MODEL.md §5.2).
+/// Number of equality rows (docs/model.md §5.2).
 pub const N_ROWS: usize = 1 + 3 * Equation::ALL.len();
 
 /// Names of the rows in order ([`Row::name`]), for messages and `run --dump-system`.
@@ -321,7 +383,7 @@ pub fn unknown_names() -> Vec<String> {
 mod tests {
     use super::*;
 
-    /// The layout of MODEL.md §5.1–§5.2: 60 unknowns in the documented blocks, 22 rows.
+    /// The layout of docs/model.md §5.1–§5.2: 60 unknowns in the documented blocks, 22 rows.
     #[test]
     fn indices_are_the_documented_ones() {
         assert_eq!((N_UNKNOWNS, N_ROWS), (60, 22));

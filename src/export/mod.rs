@@ -26,11 +26,13 @@
 //! | study table ([`study_header`], [`study_row`]) | `study` | one per trial | condition, normalised torques, effort, frames not solved, residual, peak and hold nMFP per element ([`study`] module docs) |
 //! | system CSV ([`system_csv`]; `system_frameN.csv`) | `run --dump-system N` | one per equilibrium row, then `lower`, `upper` | `row, rhs`, one column per unknown |
 //! | pose report ([`pose::PoseReport`]) | `pose --json` | one document | scale, rhythm, bone angles, segment frames, per element length, wrap state and moment arms |
+//! | model tables ([`describe::markdown`]) | `describe` | — | the element table and the equilibrium system's unknowns and rows (Markdown) |
 //! | SVG drawing ([`svg::draw`]) | `pose --svg` | — | front, side and top views |
 //!
 //! Units are in the column names (`_n`, `_nm`, `_s`, `_pct`); nMFP columns of the study and
 //! summary are fractions of F_max, those of the frames CSV percent.
 
+pub mod describe;
 pub mod pose;
 pub mod study;
 pub mod svg;
