@@ -139,7 +139,7 @@ fn cited_files() -> Vec<PathBuf> {
 
 #[test]
 fn every_section_citation_names_a_section_of_the_document() {
-    let doc = std::fs::read_to_string(root().join(DOC)).unwrap();
+    let doc = std::fs::read_to_string(root().join(DOC)).expect("docs/model.md");
     let have = sections(&doc);
     assert!(have.contains("4.5") && have.contains("11"), "{have:?}");
     let mut bad = Vec::new();
@@ -196,9 +196,9 @@ fn the_citation_reader_reads_ranges_lists_and_broken_lines() {
 
 #[test]
 fn the_generated_tables_are_the_ones_the_code_gives() {
-    let doc = std::fs::read_to_string(root().join(DOC)).unwrap();
-    let asset = ModelAsset::default_asset().unwrap();
-    let want = describe::splice(&doc, &asset).unwrap();
+    let doc = std::fs::read_to_string(root().join(DOC)).expect("docs/model.md");
+    let asset = ModelAsset::default_asset().expect("built-in asset");
+    let want = describe::splice(&doc, &asset).expect("the blocks");
     if want != doc {
         let first = doc
             .lines()

@@ -160,9 +160,11 @@ pub fn splice(doc: &str, asset: &ModelAsset) -> Result<String, SpliceError> {
 mod tests {
     use super::*;
 
+    type TestResult = Result<(), Box<dyn std::error::Error>>;
+
     #[test]
-    fn the_tables_name_every_element_unknown_and_row() {
-        let asset = ModelAsset::default_asset().unwrap();
+    fn the_tables_name_every_element_unknown_and_row() -> TestResult {
+        let asset = ModelAsset::default_asset()?;
         let t = elements_table(&asset);
         assert_eq!(t.lines().filter(|l| l.starts_with("| ")).count(), 1 + 38);
         let s = system_table();
@@ -171,11 +173,12 @@ mod tests {
             s.contains("| 0 | elbow flexion torque | Σ f_i e_i = τ_elbow |"),
             "{s}"
         );
+        Ok(())
     }
 
     #[test]
-    fn splice_replaces_the_blocks_and_keeps_the_rest() {
-        let asset = ModelAsset::default_asset().unwrap();
+    fn splice_replaces_the_blocks_and_keeps_the_rest() -> TestResult {
+        let asset = ModelAsset::default_asset()?;
         let doc = format!(
             "# A\ntext\n{}\nold\n{}\nmiddle\n{}\n{}\nend\n",
             begin_marker("elements"),
@@ -183,19 +186,18 @@ mod tests {
             begin_marker("system"),
             end_marker("system")
         );
-        let new = splice(&doc, &asset).unwrap();
+        let new = splice(&doc, &asset)?;
         assert!(new.starts_with("# A\ntext\n"));
         assert!(new.ends_with("\nend\n"));
         assert!(!new.contains("\nold\n"));
-        assert_eq!(
-            splice(&new, &asset).unwrap(),
-            new,
-            "splicing twice changes nothing"
-        );
-        let err = splice("no blocks", &asset).unwrap_err();
-        assert!(
-            err.to_string().contains("BEGIN GENERATED elements"),
-            "{err}"
-        );
+        assert_eq!(splice(&new, &asset)?, new, "splicing twice changes nothing");
+        match splice("no blocks", &asset) {
+            Err(err) => assert!(
+                err.to_string().contains("BEGIN GENERATED elements"),
+                "{err}"
+            ),
+            Ok(text) => panic!("spliced a document without blocks: {text}"),
+        }
+        Ok(())
     }
 }
