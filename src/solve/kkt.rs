@@ -70,38 +70,12 @@ pub fn check_kkt_at(
 ) -> Result<KktReport, SolveError> {
     problem.validate()?;
     let (m, n) = problem.a.shape();
-    if x.len() != n {
-        return Err(SolveError::Shape {
-            field: "x",
-            expected: format!("length {n} (the columns of `a`)"),
-            found: format!("length {}", x.len()),
-        });
-    }
-    if let Some(j) = x.iter().position(|v| !v.is_finite()) {
-        return Err(SolveError::InvalidValue {
-            field: format!("x[{j}]"),
-            message: format!("{} is not finite", x[j]),
-        });
-    }
+    check_point(x, n)?;
     let scale_x = Scaling::of(problem).force_scale.max(x.amax());
     let act = ACTIVE_REL * scale_x;
     let g = problem.objective_gradient(x);
 
-    // Which bound each unknown sits on: -1 lower, +1 upper, 2 fixed, 0 none.
-    let side: Vec<i8> = (0..n)
-        .map(|j| {
-            let (l, u) = (problem.lower[j], problem.upper[j]);
-            if l == u {
-                2
-            } else if x[j] - l <= act {
-                -1
-            } else if u - x[j] <= act {
-                1
-            } else {
-                0
-            }
-        })
-        .collect();
+    let side = bound_sides(problem, x, act);
     // Stationarity g + aᵀλ + ν = 0 in least squares, with λ and the fixed unknowns' ν free and
     // ν_j = σ_j μ_j, μ_j ≥ 0 on the one-sided active bounds (σ = −1 lower, +1 upper).
     let signed: Vec<usize> = (0..n).filter(|&j| side[j] == -1 || side[j] == 1).collect();
@@ -186,17 +160,7 @@ pub fn check_kkt_at(
         compl
     };
 
-    let mut bound_violation = 0.0f64;
-    let mut bounds_ok = true;
-    for j in 0..n {
-        let (l, u) = (problem.lower[j], problem.upper[j]);
-        let below = l - x[j];
-        let above = x[j] - u;
-        if below > BOUND_TOL * l.abs().max(1.0) || above > BOUND_TOL * u.abs().max(1.0) {
-            bounds_ok = false;
-        }
-        bound_violation = bound_violation.max(below).max(above);
-    }
+    let (bound_violation, bounds_ok) = bound_check(problem, x);
     let (_, equality_relative_residual) = problem.residual(x);
     let passed = bounds_ok
         && stationarity <= tol
@@ -213,6 +177,58 @@ pub fn check_kkt_at(
         tolerance: tol,
         passed,
     })
+}
+
+/// `x` has length `n` and finite entries.
+fn check_point(x: &DVector<f64>, n: usize) -> Result<(), SolveError> {
+    if x.len() != n {
+        return Err(SolveError::Shape {
+            field: "x",
+            expected: format!("length {n} (the columns of `a`)"),
+            found: format!("length {}", x.len()),
+        });
+    }
+    if let Some(j) = x.iter().position(|v| !v.is_finite()) {
+        return Err(SolveError::InvalidValue {
+            field: format!("x[{j}]"),
+            message: format!("{} is not finite", x[j]),
+        });
+    }
+    Ok(())
+}
+
+/// Which bound each unknown sits on (within `act`): -1 lower, +1 upper, 2 fixed, 0 none.
+fn bound_sides(problem: &ForceProblem, x: &DVector<f64>, act: f64) -> Vec<i8> {
+    (0..x.len())
+        .map(|j| {
+            let (l, u) = (problem.lower[j], problem.upper[j]);
+            if l == u {
+                2
+            } else if x[j] - l <= act {
+                -1
+            } else if u - x[j] <= act {
+                1
+            } else {
+                0
+            }
+        })
+        .collect()
+}
+
+/// The largest bound violation [N] and whether every bound holds within [`BOUND_TOL`].
+fn bound_check(problem: &ForceProblem, x: &DVector<f64>) -> (f64, bool) {
+    let mut bound_violation = 0.0f64;
+    let mut bounds_ok = true;
+    for j in 0..x.len() {
+        let (l, u) = (problem.lower[j], problem.upper[j]);
+        let below = l - x[j];
+        let above = x[j] - u;
+        if below > BOUND_TOL * l.abs().max(1.0) || above > BOUND_TOL * u.abs().max(1.0) {
+            bounds_ok = false;
+        }
+        bound_violation = bound_violation.max(below).max(above);
+    }
+    (bound_violation, bounds_ok)
 }
 
 /// Lawson–Hanson non-negative least squares: `argmin ‖e μ − f‖₂` s.t. `μ ≥ 0`.
