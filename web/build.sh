@@ -26,6 +26,25 @@ fi
 
 fail() { echo "web/build.sh: $*" >&2; exit 1; }
 
+# --dist DIR: also write a folder that any static host can serve (index.html and pkg/ with
+# relative paths). A DIR that exists must be empty or an earlier --dist folder.
+dist=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --dist)
+      [ $# -ge 2 ] && [ -n "$2" ] || fail "--dist needs a folder: web/build.sh --dist DIR"
+      dist="$2"; shift 2 ;;
+    --dist=*) dist="${1#--dist=}"; [ -n "$dist" ] || fail "--dist needs a folder"; shift ;;
+    *) fail "unknown argument \`$1\`; usage: web/build.sh [--dist DIR] (or --wasm-bindgen-version)" ;;
+  esac
+done
+if [ -n "$dist" ] && [ -e "$dist" ]; then
+  [ -d "$dist" ] || fail "--dist $dist exists and is not a folder"
+  if [ -n "$(ls -A "$dist")" ] && [ ! -e "$dist/.shoulderlab-dist" ]; then
+    fail "--dist $dist is not empty and was not written by --dist; choose an empty or new folder"
+  fi
+fi
+
 want="$(lock_version)"
 [ -n "$want" ] || fail "Cargo.lock names no wasm-bindgen version"
 [ -x /usr/bin/cargo ] && [ -x /usr/bin/rustc ] ||
@@ -68,3 +87,16 @@ if [ "${WASM_KEEP_NAMES:-0}" = 1 ]; then names=(); fi
 wasm-bindgen --target web --no-typescript "${names[@]}" --out-dir web/pkg --out-name shoulderlab "$wasm"
 size=$(stat -c %s web/pkg/shoulderlab_bg.wasm)
 echo "web/build.sh: web/pkg/shoulderlab_bg.wasm is $size bytes ($(awk "BEGIN { printf \"%.1f\", $size / 1048576 }") MiB)"
+
+if [ -n "$dist" ]; then
+  mkdir -p "$dist"
+  rm -rf "$dist/pkg" "$dist/index.html"
+  cp web/index.html "$dist/index.html"
+  cp -r web/pkg "$dist/pkg"
+  cat >"$dist/.shoulderlab-dist" <<'NOTE'
+Written by ShoulderLab's web/build.sh --dist. Serve this folder as static files; the host must
+send pkg/shoulderlab_bg.wasm as application/wasm (for streaming instantiation) and
+pkg/shoulderlab.js as text/javascript. Share links are fragments (#subject=...) of index.html.
+NOTE
+  echo "web/build.sh: wrote a static site into $dist (index.html, pkg/)"
+fi

@@ -21,20 +21,29 @@ impl ShoulderApp {
             ui.put(rect, egui::Label::new("solving…"));
             return;
         };
-        // Orbit and zoom.
-        if response.dragged() {
+        // Orbit (drag: mouse or one finger) and zoom (wheel; a pinch that starts in the view, or
+        // ctrl + wheel). While two fingers are down the view only zooms, so a pinch does not
+        // also turn it.
+        let touch = ui
+            .input(|i| i.multi_touch())
+            .filter(|t| rect.contains(t.start_pos));
+        if response.dragged() && touch.is_none() {
             let d = response.drag_delta();
             let mut cam = self.camera.unwrap_or(scene.camera);
             cam.orbit(-d.x * 0.01, d.y * 0.01);
             self.camera = Some(cam);
         }
-        if response.hovered() {
-            let scroll = ui.input(|i| i.smooth_scroll_delta.y);
-            if scroll != 0.0 {
-                let mut cam = self.camera.unwrap_or(scene.camera);
-                cam.zoom((-scroll * 0.002).exp());
-                self.camera = Some(cam);
+        let factor = match touch {
+            Some(t) => 1.0 / t.zoom_delta,
+            None if response.hovered() => {
+                ui.input(|i| (-i.smooth_scroll_delta.y * 0.002).exp() / i.zoom_delta())
             }
+            None => 1.0,
+        };
+        if factor != 1.0 {
+            let mut cam = self.camera.unwrap_or(scene.camera);
+            cam.zoom(factor);
+            self.camera = Some(cam);
         }
         // Picking: the muscle under the cursor is highlighted, a click selects it.
         let mut hovered = None;
