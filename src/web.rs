@@ -10,7 +10,8 @@
 //! `error`, `status`, `solve_ms`, `first_solved_ms` (page clock [ms] when the first solve was
 //! shown), `frame` (the cursor's frame), `nmfp_at_cursor` and `peak_nmfp` (38 muscles, the forces
 //! the list, plots and colours show), `checksum` (their sum over all frames) and `viewport`
-//! (where the 3D view is, `[x0, y0, x1, y1]` in CSS pixels at zoom 1).
+//! (where the 3D view is, `[x0, y0, x1, y1]` in CSS pixels at zoom 1) and `camera` (`yaw`,
+//! `pitch` [rad], `distance` [m] once the user has moved the view, else null).
 
 use std::sync::Arc;
 
@@ -201,6 +202,9 @@ impl WebApp {
             "peak_nmfp": peak,
             "checksum": checksum,
             "viewport": a.viewport_rect.map(|r| [r.min.x, r.min.y, r.max.x, r.max.y]),
+            "camera": a.camera.map(|c| serde_json::json!({
+                "yaw": c.yaw, "pitch": c.pitch, "distance": c.distance,
+            })),
         })
         .to_string();
         if state == self.published {

@@ -10,7 +10,8 @@
 # Not wasm-opt: Debian's (binaryen 108) breaks the module.
 #
 # Environment: WASM_TARGET_DIR (default target/wasm32, kept apart from native builds, which must
-# not see -Zbuild-std), WASM_PROFILE (release, default, or dev), WASM_KEEP_NAMES=1 (keep function
+# not see -Zbuild-std), WASM_PROFILE (release, default: Cargo.toml's size-optimised
+# wasm-release profile; native-release: the plain release profile; or dev), WASM_KEEP_NAMES=1 (keep function
 # names in the module, for stack traces).
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
@@ -63,9 +64,11 @@ have="$(wasm-bindgen --version | awk '{print $2}')"
 target_dir="${WASM_TARGET_DIR:-$repo/target/wasm32}"
 profile="${WASM_PROFILE:-release}"
 case "$profile" in
-  release) profile_flag=(--release); profile_dir=release ;;
+  # Cargo.toml's wasm-release: size-optimised, fat LTO, one codegen unit, stripped.
+  release) profile_flag=(--profile wasm-release); profile_dir=wasm-release ;;
+  native-release) profile_flag=(--release); profile_dir=release ;;
   dev) profile_flag=(); profile_dir=debug ;;
-  *) fail "WASM_PROFILE must be release or dev, not $profile" ;;
+  *) fail "WASM_PROFILE must be release, native-release or dev, not $profile" ;;
 esac
 
 echo "web/build.sh: building the wasm ($profile, $(/usr/bin/rustc --version)) into $target_dir"

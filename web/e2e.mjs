@@ -409,6 +409,68 @@ for (const mode of modes) {
   }
 }
 
+// ---- touch at 1024×768 (Chromium's touch emulation, WebGL2): one finger orbits, a pinch
+// zooms, the page stays usable ----
+if (!only || only.includes("touch")) {
+  console.log("--- touch ---");
+  const errors = [];
+  const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", headless: true, args: modes[0].args });
+  try {
+    const context = await browser.newContext({ viewport: { width: 1024, height: 768 }, hasTouch: true, deviceScaleFactor: 1 });
+    const page = await context.newPage();
+    page.on("console", (m) => {
+      if (m.type() === "error") errors.push(`console: ${m.text()}`);
+    });
+    page.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
+    await page.goto(`${base}#${scenario}`);
+    let s = await waitSolved(page, 0, 240_000);
+    const vp = s.viewport;
+    check("touch: the 3D view has a place at 1024×768", Array.isArray(vp) && vp[2] - vp[0] > 200 && vp[3] - vp[1] > 200,
+      JSON.stringify(vp));
+    const cdp = await context.newCDPSession(page);
+    const cx = (vp[0] + vp[2]) / 2;
+    const cy = (vp[1] + vp[3]) / 2;
+    const touch = (type, points) => cdp.send("Input.dispatchTouchEvent", {
+      type, touchPoints: points.map(([x, y], id) => ({ x, y, id })),
+    });
+    // One finger, 120 px to the right in steps.
+    await touch("touchStart", [[cx, cy]]);
+    for (let k = 1; k <= 8; k++) {
+      await touch("touchMove", [[cx + 15 * k, cy]]);
+      await frames(page, 1);
+    }
+    await touch("touchEnd", []);
+    await frames(page, 3);
+    const afterDrag = (await state(page)).camera;
+    check("touch: a one-finger drag orbits the view", afterDrag !== null && Math.abs(afterDrag.yaw) > 0,
+      JSON.stringify(afterDrag));
+    // Two fingers moving apart: zoom in (the eye comes closer), no orbit.
+    await touch("touchStart", [[cx - 30, cy], [cx + 30, cy]]);
+    for (let k = 1; k <= 8; k++) {
+      await touch("touchMove", [[cx - 30 - 10 * k, cy], [cx + 30 + 10 * k, cy]]);
+      await frames(page, 1);
+    }
+    await touch("touchEnd", []);
+    await frames(page, 3);
+    const afterPinch = (await state(page)).camera;
+    check("touch: a pinch zooms in without turning the view",
+      afterPinch !== null && afterPinch.distance < afterDrag.distance * 0.95 && Math.abs(afterPinch.yaw - afterDrag.yaw) < 0.05,
+      `${JSON.stringify(afterDrag)} → ${JSON.stringify(afterPinch)}`);
+    const shot = decodePng(await page.screenshot({ path: join(outDir, "touch-1024x768.png") }));
+    s = await state(page);
+    const view = analyse(shot, s.viewport);
+    const plots = analyse(shot, [s.viewport[2] + 10, s.viewport[1], shot.width, s.viewport[3]]);
+    check("touch: at 1024×768 the view shows the bones and muscles and the plots are drawn",
+      view.bone > 300 && view.viridis > 50 && plots.colours > 30,
+      `${view.bone} bone px, ${view.viridis} viridis px, plots ${plots.colours} colours`);
+  } catch (e) {
+    check("touch: the run finished", false, e.message.split("\n")[0]);
+  } finally {
+    check("touch: no console or page errors", errors.length === 0, errors.slice(0, 5).join(" | "));
+    await browser.close();
+  }
+}
+
 writeFileSync(join(outDir, "results.json"), JSON.stringify(results, null, 2));
 console.log(JSON.stringify(results, null, 2));
 if (failures.length) console.log(`failed: ${failures.join("; ")}`);
