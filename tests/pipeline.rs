@@ -149,13 +149,21 @@ fn lowering_theta_never_lowers_the_objective() {
 
 #[test]
 fn infeasible_frames_are_reported_and_the_trial_goes_on() {
+    // The heaviest load (of 14, 12, … kg) at which some frames solve and others cannot.
     let mut p = Pipeline::new(Trial::reach(
         Subject::male_mean(),
         forward(),
         Load::Kg(14.0),
     ))
     .expect("pipeline");
-    let eval = p.evaluate().expect("evaluates");
+    let mut eval = p.evaluate().expect("evaluates");
+    for kg in [12.0, 10.0, 8.0, 6.0] {
+        if eval.frames.iter().any(|f| f.status.is_solved()) {
+            break;
+        }
+        p.set_load(Load::Kg(kg));
+        eval = p.evaluate().expect("evaluates");
+    }
     let bad: Vec<_> = eval
         .frames
         .iter()

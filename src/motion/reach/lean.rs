@@ -1,0 +1,229 @@
+//! How torso and arm share a reach (MODEL.md §2.3): the hold posture of a target, the maximum
+//! reach d_max along a target line and the home position on the bench.
+//!
+//! In: a [`Model`] and a target point [m] (lab). Out: the hold's [`ArmSolution`], d_max [m],
+//! the home point [m].
+//!
+//! **Torso lean (Decision, MODEL.md §2.3).** The torso leans about L5/S1 towards the target's
+//! azimuth (forward flexion, or a lateral bend for targets to the side) only as far as it must
+//! to keep the hold's elbow flexion at or above [`COMFORT_ELBOW_MIN_DEG`], up to
+//! [`MAX_TORSO_LEAN_DEG`]; where even the full lean does not give that (the last few per cent of
+//! the maximum reach) the torso leans fully and the elbow opens, to 0° at d_max. The lean is
+//! the least one found by bisection, a continuous function of the target. Targets too close to
+//! the shoulder for the elbow to fold to (150°) are reached by leaning away from them (up to
+//! [`MAX_TORSO_LEAN_AWAY_DEG`]).
+//!
+//! **Maximum reach** d_max(A, E) is the distance along the target line at which the grip just
+//! reaches with the elbow fully extended and the torso leaning [`MAX_TORSO_LEAN_DEG`].
+//!
+//! **Home position.** The hand rests on the bench top in front of the subject
+//! ([`home_point`]), where it is supported; the dissertation gives no dimensions.
+
+use crate::math::{deg, Vec3};
+use crate::model::asset::Bone;
+use crate::model::geometry::{Model, Posture};
+
+use super::arm::{solve_arm, ArmChain};
+use super::limits::{
+    COMFORT_ELBOW_MIN_DEG, ELBOW_RANGE_DEG, MAX_TORSO_LEAN_AWAY_DEG, MAX_TORSO_LEAN_DEG,
+};
+use super::types::ArmSolution;
+
+/// Lateral offset of the home point from the hanging arm's GH [m, mean-male size].
+pub const HOME_LATERAL_M: f64 = 0.05;
+
+/// Home position of the grip [m] (lab): on the bench top, 35 cm in front of, 30 cm below and
+/// [`HOME_LATERAL_M`] lateral to the glenohumeral centre of the hanging arm, scaled with the
+/// subject (for the mean male the bench top lies about 0.3 m above the seat, the hand about
+/// 0.46 m from the shoulder, the elbow flexed about 90°). Away from the hanging arm on purpose:
+/// there the plane of elevation is undefined and the rhythm, which depends on it, would make
+/// the posture jump; the lateral offset keeps the elbow lateral of the shoulder at home, so
+/// that no reach takes the plane of elevation across ±180°, where the rhythm regression
+/// (eqs 3.1–3.2, not periodic in α) jumps.
+pub fn home_point(model: &Model) -> Vec3 {
+    let (poses, _, _) = model.pose(&Posture::hanging());
+    poses.get(Bone::Humerus).origin + Vec3::new(HOME_LATERAL_M, 0.35, -0.30) * model.scale
+}
+
+/// Direction of the torso lean for a target point [rad]: the target's azimuth from straight
+/// ahead, limited to a lateral bend (a seated person does not lean backwards to the side).
+pub fn lean_azimuth(target: &Vec3) -> f64 {
+    target.x.atan2(target.y).clamp(deg(-90.0), deg(90.0))
+}
+
+/// IK at a given torso lean towards (or away from) the target's azimuth.
+fn arm_at_lean(model: &Model, target: &Vec3, lean: f64) -> Option<ArmSolution> {
+    solve_arm(model, target, (lean, lean_azimuth(target)))
+}
+
+/// The least lean in (0, `limit`] (or [`limit`, 0) for a negative limit) at which `ok` holds,
+/// by a scan of 9 steps and bisection; `None` if it holds nowhere.
+fn least_lean(limit: f64, ok: &dyn Fn(f64) -> bool) -> Option<f64> {
+    let mut lo = 0.0;
+    let mut hi = None;
+    for k in 1..=9 {
+        let t = limit * k as f64 / 9.0;
+        if ok(t) {
+            hi = Some(t);
+            break;
+        }
+        lo = t;
+    }
+    let mut hi = hi?;
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if ok(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+        if (hi - lo).abs() < 1e-10 {
+            break;
+        }
+    }
+    Some(hi)
+}
+
+/// Whether `target` is closer to the shoulder than the grip comes with the elbow fully flexed
+/// (upright torso, the hanging arm's GH).
+fn too_close(model: &Model, target: &Vec3) -> bool {
+    let (poses, _, _) = model.pose(&Posture::hanging());
+    let gh = poses.get(Bone::Humerus).origin;
+    (target - gh).norm() < ArmChain::of(model).reach(deg(ELBOW_RANGE_DEG.1))
+}
+
+/// The least lean in (0, `max`] at which the elbow flexion reaches the comfortable minimum:
+/// a scan of 9 steps, then the Illinois (modified regula falsi) method on θ(lean) − θ_min,
+/// which is smooth where the arm reaches; bisection where it does not.
+fn comfortable_lean(
+    model: &Model,
+    target: &Vec3,
+    max: f64,
+    comfortable: &dyn Fn(f64) -> bool,
+) -> Option<ArmSolution> {
+    let comfort = deg(COMFORT_ELBOW_MIN_DEG);
+    let f = |t: f64| arm_at_lean(model, target, t).map(|s| (s.posture.elbow_flexion - comfort, s));
+    let mut lo = (0.0, f(0.0).map(|x| x.0));
+    let mut hi = None;
+    for k in 1..=9 {
+        let t = max * k as f64 / 9.0;
+        match f(t) {
+            Some((v, s)) if v >= 0.0 => {
+                hi = Some((t, v, s));
+                break;
+            }
+            other => lo = (t, other.map(|x| x.0)),
+        }
+    }
+    let (mut b, mut fb, mut best) = hi?;
+    let Some(mut fa) = lo.1 else {
+        // Not reached at the lower end: bisect on "comfortable".
+        return least_lean(max, comfortable).and_then(|t| arm_at_lean(model, target, t));
+    };
+    let mut a = lo.0;
+    let mut side = 0;
+    for _ in 0..60 {
+        let t = (a * fb - b * fa) / (fb - fa);
+        let Some((ft, s)) = f(t) else { break };
+        if ft >= 0.0 {
+            b = t;
+            fb = ft;
+            best = s;
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
+        } else {
+            a = t;
+            fa = ft;
+            if side == -1 {
+                fb *= 0.5;
+            }
+            side = -1;
+        }
+        if fb.abs() < 1e-10 || (b - a).abs() < 1e-12 {
+            break;
+        }
+    }
+    Some(best)
+}
+
+/// The hold posture for `target` [m] (module docs: the torso leans only as far as the
+/// comfortable elbow minimum needs), or `None` if no lean reaches it.
+pub fn reach_posture(model: &Model, target: &Vec3) -> Option<ArmSolution> {
+    let comfort = deg(COMFORT_ELBOW_MIN_DEG);
+    let max = deg(MAX_TORSO_LEAN_DEG);
+    let upright = arm_at_lean(model, target, 0.0);
+    if let Some(s) = upright.filter(|s| s.posture.elbow_flexion >= comfort) {
+        return Some(s);
+    }
+    let reaches = |t: f64| arm_at_lean(model, target, t).is_some();
+    if upright.is_none() && too_close(model, target) {
+        // Too close for the elbow to fold to: lean away.
+        let t = least_lean(-deg(MAX_TORSO_LEAN_AWAY_DEG), &reaches)?;
+        return arm_at_lean(model, target, t);
+    }
+    let comfortable =
+        |t: f64| arm_at_lean(model, target, t).is_some_and(|s| s.posture.elbow_flexion >= comfort);
+    if let Some(s) = comfortable_lean(model, target, max, &comfortable) {
+        return Some(s);
+    }
+    // Beyond the comfortable reach: full lean, the elbow opens (to 0° at d_max).
+    if let Some(s) = arm_at_lean(model, target, max) {
+        return Some(s);
+    }
+    if upright.is_some() {
+        return upright;
+    }
+    let t = least_lean(max, &reaches)?;
+    arm_at_lean(model, target, t)
+}
+
+/// Farthest point [m from the seat centre] of the line along `u` that the grip reaches with a
+/// straight elbow at torso lean `lean` [rad], or `None`: the line meets the sphere about GH of
+/// the straight arm's radius; GH follows the arm through the rhythm to a fixed point.
+fn straight_reach_at(model: &Model, u: &Vec3, lean: f64) -> Option<f64> {
+    let chain = ArmChain::of(model);
+    let radius = chain.reach(0.0);
+    let az = lean_azimuth(u);
+    let mut posture = Posture {
+        torso_flexion: lean,
+        torso_azimuth: az,
+        ..Posture::hanging()
+    };
+    let to_thorax = model.thorax_pose(lean, az).rot.transpose();
+    let mut d = 0.0;
+    for _ in 0..50 {
+        let (poses, _, _) = model.pose(&posture);
+        let gh = poses.get(Bone::Humerus).origin;
+        // |u d − gh| = R, the far root.
+        let b = u.dot(&gh);
+        let disc = b * b - gh.norm_squared() + radius * radius;
+        if disc < 0.0 {
+            return None;
+        }
+        let d_new = b + disc.sqrt();
+        let converged = (d_new - d).abs() < 1e-11;
+        d = d_new;
+        if converged {
+            break;
+        }
+        // The straight arm pointing there; its GH for the next round.
+        let w = (to_thorax * (u * d - gh)).normalize();
+        let r = chain.humerus_rot(0.0, &w);
+        posture.humerus = crate::math::Euler321::from_rot_near(&r, w.y.atan2(w.x));
+        posture.elbow_flexion = 0.0;
+    }
+    Some(d)
+}
+
+/// Maximum reach d_max [m] along the unit direction `u` from the seat-pan centre (MODEL.md
+/// §2.2): the farthest point of the line the grip reaches with a straight elbow and the torso
+/// leaning towards it by one of 0, 5°, … [`MAX_TORSO_LEAN_DEG`] (for most lines the full lean).
+pub fn max_reach(model: &Model, u: &Vec3) -> f64 {
+    let d = (0..=9)
+        .filter_map(|k| straight_reach_at(model, u, deg(MAX_TORSO_LEAN_DEG) * k as f64 / 9.0))
+        .fold(0.0, f64::max);
+    // 0.1 mm inside, so that the inverse kinematics, iterating GH on its own, reaches it.
+    (d - 1e-4).max(0.0)
+}
