@@ -299,7 +299,7 @@ fn parallel_equals_serial_bit_for_bit_and_rows_are_deterministic() {
     let csv_a = shoulderlab::export::frames_csv(&a);
     let csv_b = shoulderlab::export::frames_csv(&b);
     assert_eq!(csv_a, csv_b);
-    assert_eq!(shoulderlab::export::study_header().len(), 17 + 2 * 38);
+    assert_eq!(shoulderlab::export::study_header().len(), 19 + 2 * 38);
 }
 
 #[test]
@@ -385,4 +385,60 @@ fn motion_file_trial_recovers_postures_and_forces() {
         );
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The exertion window (issue 14): a synthesized reach's torque summaries run from lift-off to
+/// return (0.5 … 6.5 s: 150 of the 175 frames at 25 Hz), a given window replaces it, and the window travels
+/// through the scenario, its run arguments and its share link.
+#[test]
+fn summaries_run_over_the_exertion_window() {
+    use shoulderlab::analysis::exertion::TimeWindow;
+    use shoulderlab::scenario::link::{apply_fragment, scenario_to_fragment};
+    use shoulderlab::scenario::Scenario;
+    let mut p = Pipeline::new(Trial::reach(
+        Subject::male_mean(),
+        forward(),
+        Load::PercentOfStrength(25.0),
+    ))
+    .expect("pipeline");
+    let eval = p.evaluate().expect("evaluates");
+    let s = &eval.summary;
+    assert_eq!(s.window, TimeWindow::new(0.5, 6.5).expect("window"));
+    assert_eq!(s.window_frames, 150);
+    let whole = &eval.dynamics.dynamic_summary;
+    assert!(s.dynamic.mean_nm > whole.mean_nm, "rest frames excluded");
+    assert!(s.dynamic.integrated_nms < whole.integrated_nms);
+    // A user window: the hold only.
+    let mut trial = p.trial().clone();
+    trial.window = Some(TimeWindow::new(2.0, 5.0).expect("window"));
+    let mut q = Pipeline::new(trial).expect("pipeline");
+    let e2 = q.evaluate().expect("evaluates");
+    assert_eq!(e2.summary.window_frames, 76);
+    assert!(e2.summary.dynamic.integrated_nms < s.dynamic.integrated_nms);
+    // A window outside the motion is an error naming it.
+    let mut trial = p.trial().clone();
+    trial.window = Some(TimeWindow::new(20.0, 30.0).expect("window"));
+    let Err(err) = Pipeline::new(trial).expect("pipeline").evaluate() else {
+        panic!("a window outside the motion evaluates");
+    };
+    assert!(err.to_string().contains("20:30"), "{err}");
+    // Scenario, run arguments and link.
+    let sc = Scenario {
+        window: Some(TimeWindow::new(0.5, 6.5).expect("window")),
+        ..Scenario::default()
+    };
+    let args = sc.to_run_args().expect("args");
+    assert!(
+        args.windows(2)
+            .any(|w| w[0] == "--window" && w[1] == "0.5:6.5"),
+        "{args:?}"
+    );
+    let frag = scenario_to_fragment(&sc);
+    assert!(frag.contains("window=0.5%3A6.5"), "{frag}");
+    assert_eq!(
+        apply_fragment(&Scenario::default(), &frag).expect("link"),
+        sc
+    );
+    assert!(apply_fragment(&Scenario::default(), "window=3:1").is_err());
+    assert_eq!(sc.trial().expect("trial").window, sc.window);
 }

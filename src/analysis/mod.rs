@@ -19,6 +19,7 @@
 pub mod correlation;
 pub mod emg;
 pub mod evaluate;
+pub mod exertion;
 pub mod muscle_names;
 pub mod onoff;
 pub mod trials;

@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 
+use shoulderlab::analysis::exertion::TimeWindow;
 use shoulderlab::motion::reach::Target;
 use shoulderlab::scenario::{
     parse_alpha_c, parse_objective, parse_solver, subject_preset, Load, MotionOptions, Scenario,
@@ -21,6 +22,10 @@ pub struct MotionArgs {
     /// Longest gap filled by linear interpolation [frames].
     #[arg(long, default_value_t = shoulderlab::motion::DEFAULT_MAX_GAP_FRAMES)]
     pub max_gap: usize,
+    /// Exertion window START:END [s] for the per-trial torque summaries and effort (default:
+    /// lift-off to return for a synthesized reach, the whole file for a motion file).
+    #[arg(long)]
+    pub window: Option<TimeWindow>,
 }
 
 impl MotionArgs {
@@ -122,6 +127,7 @@ impl TrialArgs {
             file: self.file.clone(),
             motion_options: self.motion.options(),
             load: self.load,
+            window: self.motion.window,
             ..Scenario::default()
         };
         if let Some(t) = target {

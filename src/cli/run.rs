@@ -58,7 +58,9 @@ pub fn run_scenario(
         println!("predicted effort (Borg CR-10): eq 7 {e7:.2}, eq 8 {e8:.2}");
     }
     println!(
-        "shoulder torque / τS: max {:.3}, mean {:.3} (dynamic); max {:.3}, mean {:.3} (static)",
+        "exertion window {} s ({} frames): shoulder torque / τS max {:.3}, mean {:.3} (dynamic); max {:.3}, mean {:.3} (static)",
+        s.window,
+        s.window_frames,
         s.dynamic.max_fraction,
         s.dynamic.mean_fraction,
         s.static_.max_fraction,
@@ -68,12 +70,13 @@ pub fn run_scenario(
     order.sort_by(|x, y| s.hold_nmfp[*y].total_cmp(&s.hold_nmfp[*x]));
     println!("hold-window nMFP, highest first:");
     for &i in order.iter().take(8) {
-        println!(
-            "  {:>2} {:<34} {:5.1} %",
-            i + 1,
-            ELEMENT_NAMES[i],
-            100.0 * s.hold_nmfp[i]
-        );
+        // A hold window with an unsolved frame has no mean: say so rather than print NaN.
+        let value = if s.hold_nmfp[i].is_finite() {
+            format!("{:5.1} %", 100.0 * s.hold_nmfp[i])
+        } else {
+            "not solved".to_string()
+        };
+        println!("  {:>2} {:<34} {value}", i + 1, ELEMENT_NAMES[i]);
     }
     for (i, f) in eval.frames.iter().enumerate() {
         if !f.status.is_solved() {

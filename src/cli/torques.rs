@@ -8,6 +8,7 @@ use clap::Args;
 
 use shoulderlab::export::{torques_csv, Writer};
 use shoulderlab::motion::joint_centres::HhcSource;
+use shoulderlab::pipeline::windowed_torques;
 use shoulderlab::scenario::{subject_preset, Load, Scenario};
 
 use super::args::MotionArgs;
@@ -38,6 +39,7 @@ pub fn torques(a: &TorquesArgs) -> Result<()> {
         file: Some(a.file.clone()),
         motion_options: a.motion.options(),
         load: a.load,
+        window: a.motion.window,
         ..Scenario::default()
     };
     let writer = Writer::new(a.force).protect(&a.file);
@@ -81,7 +83,16 @@ pub fn torques(a: &TorquesArgs) -> Result<()> {
             Load::Kg(_) => String::new(),
         }
     );
-    let (d, s) = (&id.dynamic_summary, &id.static_summary);
+    let window = scenario
+        .trial()?
+        .exertion_window(&id.times_s)
+        .filter(|w| !w.indices(&id.times_s).is_empty())
+        .ok_or_else(|| anyhow::anyhow!("the window holds no frame of the motion"))?;
+    let (d, s) = windowed_torques(id, &window);
+    println!(
+        "  window {window} s ({} frames)",
+        window.indices(&id.times_s).len()
+    );
     println!("  resultant shoulder torque      dynamic      static");
     let rows = [
         ("maximum [N·m]", d.max_nm, s.max_nm, 3),

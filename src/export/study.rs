@@ -9,7 +9,8 @@
 //! `norm_max_torque, norm_mean_torque, norm_integrated_torque` (dynamic resultant shoulder torque
 //! over τS; the integrated one in s), `static_norm_max_torque, static_norm_mean_torque,
 //! static_norm_integrated_torque`, `effort_eq7, effort_eq8` (MODEL.md §6), `infeasible_frames,
-//! max_residual`, then for every element NN = 01…38 (Appendix F number, snake-case name)
+//! max_residual`, `window_start_s, window_end_s` (the exertion window the torques and effort
+//! run over: lift-off to return, [`crate::analysis::exertion`]), then for every element NN = 01…38 (Appendix F number, snake-case name)
 //! `peak_nmfp_NN_name` and then `hold_nmfp_NN_name` (nMFP as a fraction of F_max).
 
 use crate::model::asset::{snake_case, ELEMENT_NAMES, N_ELEMENTS};
@@ -54,6 +55,8 @@ pub fn study_header() -> Vec<String> {
         "effort_eq8",
         "infeasible_frames",
         "max_residual",
+        "window_start_s",
+        "window_end_s",
     ]
     .iter()
     .map(|s| s.to_string())
@@ -89,6 +92,8 @@ pub fn study_row(c: &Condition, eval: &Evaluation) -> Vec<String> {
         num(s.effort_eq8),
         s.infeasible_frames.to_string(),
         s.max_residual.to_string(),
+        s.window.start_s.to_string(),
+        s.window.end_s.to_string(),
     ];
     r.extend(s.peak_nmfp.iter().map(|v| v.to_string()));
     r.extend(s.hold_nmfp.iter().map(|v| v.to_string()));

@@ -141,20 +141,24 @@ pub fn summary_json(scenario: &Scenario, eval: &Evaluation) -> serde_json::Value
     })
 }
 
-/// One row per element: `element, name, fmax_n, peak_nmfp, hold_nmfp` (nMFP as a fraction of
-/// F_max).
+/// One row per element: `element, name, fmax_n, peak_nmfp, hold_nmfp, window_start_s,
+/// window_end_s` (nMFP as a fraction of F_max; the exertion window of the trial's torque
+/// summaries, the same on every row).
 pub fn summary_csv(eval: &Evaluation) -> String {
     let s = &eval.summary;
-    let mut csv = String::from("element,name,fmax_n,peak_nmfp,hold_nmfp\n");
+    let mut csv =
+        String::from("element,name,fmax_n,peak_nmfp,hold_nmfp,window_start_s,window_end_s\n");
     for (i, name) in ELEMENT_NAMES.iter().enumerate() {
         let _ = writeln!(
             csv,
-            "{},{},{},{},{}",
+            "{},{},{},{},{},{},{}",
             i + 1,
             name,
             eval.fmax_n[i],
             s.peak_nmfp[i],
-            s.hold_nmfp[i]
+            s.hold_nmfp[i],
+            s.window.start_s,
+            s.window.end_s
         );
     }
     csv

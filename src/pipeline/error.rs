@@ -37,6 +37,16 @@ pub enum PipelineError {
         "the evaluation was cancelled before every frame was solved (a newer request replaced it)"
     )]
     Cancelled,
+    /// The exertion window holds no frame of the motion.
+    #[error("the window {window} s holds no frame of the motion ({first_s} … {last_s} s); give --window inside it")]
+    EmptyWindow {
+        /// The window (`START:END`).
+        window: String,
+        /// First sample time [s].
+        first_s: f64,
+        /// Last sample time [s].
+        last_s: f64,
+    },
     /// The solver refused a problem (a bug rather than bad input).
     #[error("frame {frame}: {source}")]
     Solve {

@@ -4,8 +4,9 @@
 //! In: the solved frames, the inverse dynamics and the trial. Out: the summaries (peak and
 //! hold-window nMFP, torque summaries, effort by eqs 7 and 8, frames not solved).
 
+use crate::analysis::exertion::TimeWindow;
 use crate::analysis::window::hold_mean;
-use crate::dynamics::{InverseDynamics, TorqueSummary};
+use crate::dynamics::{summarise_torque, InverseDynamics, TorqueSummary};
 use crate::effort::{effort_eq7, effort_eq8, EffortInputs};
 use crate::equilibrium::{
     Axis, ExternalLoads, GeometrySystem, Joint, SystemParameters, Unknown, ROW_NAMES,
@@ -43,9 +44,14 @@ pub struct FrameResult {
 pub struct TrialSummary {
     /// Hand load [kg].
     pub load_kg: f64,
-    /// Dynamic resultant shoulder torque summary.
+    /// The exertion window [s] the torque summaries and effort run over
+    /// ([`crate::analysis::exertion`]: lift-off to return for a synthesized reach).
+    pub window: TimeWindow,
+    /// Frames inside the window.
+    pub window_frames: usize,
+    /// Dynamic resultant shoulder torque summary over the window.
     pub dynamic: TorqueSummary,
-    /// Static resultant shoulder torque summary.
+    /// Static resultant shoulder torque summary over the window.
     pub static_: TorqueSummary,
     /// Effort by eq 7 (0–10 Borg CR-10, raw regression value), synthesized reaches only.
     pub effort_eq7: Option<f64>,
@@ -131,10 +137,30 @@ pub(super) fn frame_result(
     }
 }
 
+/// The dynamic and static resultant shoulder torque summaries of `id` over the frames inside
+/// `window` (MODEL.md §8; the exertion window, [`crate::analysis::exertion`]).
+pub fn windowed_torques(
+    id: &InverseDynamics,
+    window: &TimeWindow,
+) -> (TorqueSummary, TorqueSummary) {
+    let inside = window.indices(&id.times_s);
+    let windowed = |loads: &[crate::dynamics::FrameLoads]| {
+        let torque: Vec<f64> = inside
+            .iter()
+            .filter_map(|&i| loads.get(i).map(|l| l.shoulder_torque_nm))
+            .collect();
+        let t: Vec<f64> = inside.iter().map(|&i| id.times_s[i]).collect();
+        summarise_torque(&torque, &t, id.strength_nm)
+    };
+    (windowed(&id.dynamic_loads), windowed(&id.static_loads))
+}
+
 /// The per-trial summaries of solved `frames` (MODEL.md §8) and the force bound F_max of each
 /// element [N]: peak nMFP over the solved frames, the hold-window mean nMFP (MODEL.md §7; NaN
 /// where a frame in the window is not solved), the torque summaries, and effort by eqs 7 and 8
-/// for a synthesized reach (MODEL.md §6).
+/// for a synthesized reach (MODEL.md §6); torques and effort over `window` (the trial's
+/// [`Trial::exertion_window`]), which must hold at least one frame.
+#[allow(clippy::too_many_arguments)]
 pub fn summarise(
     model: &Model,
     trial: &Trial,
@@ -143,7 +169,10 @@ pub fn summarise(
     id: &InverseDynamics,
     load_kg: f64,
     frames: &[FrameResult],
+    window: TimeWindow,
 ) -> (TrialSummary, Vec<f64>) {
+    let inside = window.indices(times_s);
+    let (dynamic, static_) = windowed_torques(id, &window);
     let fmax_n: Vec<f64> = model
         .elements
         .iter()
@@ -173,7 +202,7 @@ pub fn summarise(
     let effort = match (&trial.source, &target_point) {
         (MotionSource::Reach { target, .. }, Some(tp)) => {
             let e = EffortInputs::from_trial(
-                &id.dynamic_summary,
+                &dynamic,
                 &trial.subject,
                 tp,
                 target.azimuth_deg,
@@ -187,8 +216,10 @@ pub fn summarise(
         load_kg,
         effort_eq7: effort.map(|e| e.0),
         effort_eq8: effort.map(|e| e.1),
-        dynamic: id.dynamic_summary,
-        static_: id.static_summary,
+        window,
+        window_frames: inside.len(),
+        dynamic,
+        static_,
         infeasible_frames: frames.len() - solved.len(),
         max_residual: solved
             .iter()

@@ -24,7 +24,7 @@ pub mod trial;
 
 pub use crate::dynamics::Load;
 pub use error::PipelineError;
-pub use evaluation::{summarise, Evaluation, FrameResult, TrialSummary};
+pub use evaluation::{summarise, windowed_torques, Evaluation, FrameResult, TrialSummary};
 pub use progress::Progress;
 pub use trial::{MotionReport, MotionSource, ReachReport, Trial};
 
@@ -431,14 +431,32 @@ impl Pipeline {
         else {
             unreachable!("ensure_solved fills every stage")
         };
+        let times = &motion.times_s;
+        let (first_s, last_s) = (
+            times.first().copied().unwrap_or(0.0),
+            times.last().copied().unwrap_or(0.0),
+        );
+        let window = self
+            .trial
+            .exertion_window(times)
+            .filter(|w| !w.indices(times).is_empty())
+            .ok_or_else(|| PipelineError::EmptyWindow {
+                window: self
+                    .trial
+                    .window
+                    .map_or_else(|| "(none)".to_string(), |w| w.to_string()),
+                first_s,
+                last_s,
+            })?;
         let (summary, fmax_n) = summarise(
             &self.model,
             &self.trial,
-            &motion.times_s,
+            times,
             *target_point,
             id,
             *load_kg,
             frames,
+            window,
         );
         debug_assert_eq!(
             frames.first().map(|f| f.x.len()),

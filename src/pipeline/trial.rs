@@ -5,6 +5,7 @@
 
 use std::path::PathBuf;
 
+use crate::analysis::exertion::TimeWindow;
 use crate::dynamics::Load;
 use crate::equilibrium::SystemParameters;
 use crate::math::Vec3;
@@ -54,9 +55,32 @@ pub struct Trial {
     pub alpha_c: AlphaCForm,
     /// Solve against the dynamic (true) or static loads.
     pub dynamic: bool,
+    /// The exertion window the per-trial summaries run over ([`crate::analysis::exertion`]);
+    /// `None`: lift-off to return for a synthesized reach, the whole file otherwise.
+    pub window: Option<TimeWindow>,
 }
 
 impl Trial {
+    /// The exertion window of this trial for sample times `times_s` [s]: the one given, else
+    /// for a synthesized reach lift-off to return (rest before … rest before + reach + hold +
+    /// return), else the whole motion. `None` for an empty motion.
+    pub fn exertion_window(&self, times_s: &[f64]) -> Option<TimeWindow> {
+        if let Some(w) = self.window {
+            return Some(w);
+        }
+        match &self.source {
+            MotionSource::Reach { timing: t, .. } => TimeWindow::new(
+                t.rest_before_s,
+                t.rest_before_s + t.reach_s + t.hold_s + t.return_s,
+            )
+            .ok(),
+            _ => {
+                let (a, b) = (*times_s.first()?, *times_s.last()?);
+                TimeWindow::new(a.max(0.0), b.max(a.max(0.0) + f64::EPSILON)).ok()
+            }
+        }
+    }
+
     /// A synthesized reach with the subject's default parameters.
     pub fn reach(subject: Subject, target: Target, load: Load) -> Self {
         let params = SystemParameters::for_strength(subject.strength_nm);
@@ -70,6 +94,7 @@ impl Trial {
             params,
             alpha_c: AlphaCForm::Decision,
             dynamic: true,
+            window: None,
         }
     }
 }

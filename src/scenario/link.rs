@@ -8,13 +8,15 @@
 //!   `mass` [kg], `strength` [N·m] edit it and are written only where they differ from it;
 //! - `az`, `el` [deg], `dist` [% of maximum reach]: the reach target;
 //! - `load` [% of strength] or `loadkg` [kg]: the hand load;
-//! - `theta`: the stability multiplier ϑ.
+//! - `theta`: the stability multiplier ϑ;
+//! - `window`: the exertion window `START:END` [s] (written only when set).
 //!
 //! The ranges are the app's sliders ([`super::FieldRange`]), so that a link gives only what the
 //! panel can show. A motion file cannot travel in a link: the fragment describes the
 //! synthesized reach. The link is read by the browser build (`src/web.rs`) and tested here,
 //! without a GPU.
 
+use crate::analysis::exertion::WindowError;
 use crate::model::subject::{Sex, Subject};
 
 use super::{
@@ -55,6 +57,14 @@ pub enum LinkError {
     Sex {
         /// The text given.
         text: String,
+    },
+    /// A window that is not START:END.
+    #[error("link: window = `{text}`: {reason}")]
+    Window {
+        /// The text.
+        text: String,
+        /// Why.
+        reason: String,
     },
     /// A key the link does not have.
     #[error("link: unknown key `{key}`; the keys are {known}")]
@@ -114,6 +124,9 @@ pub fn scenario_to_fragment(s: &Scenario) -> String {
         Load::Kg(kg) => parts.push(("loadkg", number(kg))),
     }
     parts.push(("theta", number(s.theta)));
+    if let Some(w) = s.window {
+        parts.push(("window", escape(&w.to_string())));
+    }
     parts
         .iter()
         .map(|(k, v)| format!("{k}={v}"))
@@ -145,6 +158,12 @@ pub fn apply_fragment(base: &Scenario, fragment: &str) -> Result<Scenario, LinkE
     for (k, v) in &pairs {
         match k.as_str() {
             "subject" => {}
+            "window" => {
+                s.window = Some(v.parse().map_err(|e: WindowError| LinkError::Window {
+                    text: v.clone(),
+                    reason: e.to_string(),
+                })?)
+            }
             "sex" => {
                 s.subject.sex = match v.as_str() {
                     "male" => Sex::Male,
@@ -174,7 +193,7 @@ pub fn apply_fragment(base: &Scenario, fragment: &str) -> Result<Scenario, LinkE
 /// A numeric key's value, checked against its range.
 fn parse(key: &str, text: &str) -> Result<f64, LinkError> {
     let Some((_, range)) = RANGES.iter().find(|r| r.0 == key) else {
-        let known: Vec<&str> = ["subject", "sex"]
+        let known: Vec<&str> = ["subject", "sex", "window"]
             .into_iter()
             .chain(RANGES.iter().map(|r| r.0))
             .collect();

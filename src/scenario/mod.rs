@@ -17,6 +17,7 @@
 
 pub mod link;
 
+use crate::analysis::exertion::{TimeWindow, WindowError};
 use std::path::PathBuf;
 
 pub use crate::dynamics::{Load, LoadError};
@@ -78,6 +79,10 @@ pub struct Scenario {
     pub alpha_c: AlphaCForm,
     /// Muscle force solver.
     pub solver: SolverKind,
+    /// The exertion window [s] the per-trial summaries run over (`--window START:END`);
+    /// `None`: lift-off to return for the synthesized reach, the whole file for a motion file
+    /// ([`crate::analysis::exertion`]).
+    pub window: Option<TimeWindow>,
 }
 
 /// The default scenario's target: forward (azimuth 0°), 35° up, 85 % of maximum reach.
@@ -103,6 +108,7 @@ impl Default for Scenario {
             dynamic: true,
             alpha_c: AlphaCForm::Decision,
             solver: SolverKind::Fast,
+            window: None,
         }
     }
 }
@@ -113,6 +119,9 @@ pub enum ScenarioError {
     /// The subject.
     #[error(transparent)]
     Subject(#[from] SubjectError),
+    /// The exertion window.
+    #[error(transparent)]
+    Window(#[from] WindowError),
     /// The hand load.
     #[error(transparent)]
     Load(#[from] LoadError),
@@ -167,6 +176,9 @@ impl Scenario {
                     message: "must be a finite number",
                 });
             }
+        }
+        if let Some(w) = self.window {
+            TimeWindow::new(w.start_s, w.end_s)?;
         }
         self.params()?;
         Ok(())
@@ -231,6 +243,7 @@ impl Scenario {
             params: self.params()?,
             alpha_c: self.alpha_c,
             dynamic: self.dynamic,
+            window: self.window,
         })
     }
 
@@ -278,6 +291,9 @@ impl Scenario {
                 push(&mut a, "--elevation", self.target.elevation_deg.to_string());
                 push(&mut a, "--distance", self.target.distance_pct.to_string());
             }
+        }
+        if let Some(w) = self.window {
+            push(&mut a, "--window", w.to_string());
         }
         push(&mut a, "--subject", self.subject.name.clone());
         push(&mut a, "--load", self.load.to_string());
