@@ -42,6 +42,20 @@ fn main() {
                 let sm = &ev.summary;
                 unsolved_frames += sm.infeasible_frames;
                 trials_unsolved += usize::from(sm.infeasible_frames > 0);
+                if sm.infeasible_frames > 0 && std::env::var("LIST").is_ok() {
+                    let mut rows: Vec<&str> = ev
+                        .frames
+                        .iter()
+                        .flat_map(|f| f.infeasible_rows.iter().map(|r| r.0))
+                        .collect();
+                    rows.sort();
+                    rows.dedup();
+                    let hold_elbow = ev.postures[100].elbow_flexion.to_degrees();
+                    println!(
+                        "{} {t:?} load {pct} %: {} unsolved, hold elbow {hold_elbow:.0}°, rows {rows:?}",
+                        s.name, sm.infeasible_frames
+                    );
+                }
                 mean_frac_sum += sm.dynamic.mean_fraction;
                 let r = sm.dynamic.max_nm / sm.static_.max_nm;
                 worst_dyn_ratio = worst_dyn_ratio.max(r);
