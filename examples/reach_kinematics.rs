@@ -1,7 +1,8 @@
 //! Kinematic checks of reach synthesis over the study grid for one subject preset (default
 //! male-mean): per target the hold elbow flexion, lean, axial-rotation range and the largest
 //! frame-to-frame rotation of each bone against its mean over the reach phase.
-//! `cargo run --example reach_kinematics [-- PRESET]`.
+//! `cargo run --example reach_kinematics [-- PRESET]`; with SYNTH_ONLY=1 it only synthesizes
+//! the grid 10 times (time the process: CPU seconds / 260 = per trial).
 use shoulderlab::model::asset::{Bone, ModelAsset};
 use shoulderlab::model::geometry::Model;
 use shoulderlab::model::subject::Subject;
@@ -15,6 +16,15 @@ fn main() {
     let asset = ModelAsset::default_asset().expect("asset");
     let scale = subject.scale_factor(&asset);
     let model = Model::new(asset, scale);
+    if std::env::var("SYNTH_ONLY").is_ok() {
+        // Synthesis only, 10 × the grid: divide the process CPU time by 260.
+        for _ in 0..10 {
+            for t in dissertation_targets() {
+                let _ = std::hint::black_box(synthesize_reach(&model, &t, &ReachTiming::default()));
+            }
+        }
+        return;
+    }
     for t in dissertation_targets() {
         let start = std::time::Instant::now();
         let tr = match synthesize_reach(&model, &t, &ReachTiming::default()) {

@@ -402,7 +402,7 @@ fn dynamic_peak_within_a_quarter_of_the_static_peak() {
 }
 
 /// A hold solved on its own equals the same hold inside a trial (path independence: the reach
-/// envelope relies on it), and the trial at 100 % of d_max reaches with a straight elbow.
+/// envelope relies on it), and the trial at 100 % of d_max reaches with a nearly straight elbow.
 #[test]
 fn hold_is_path_independent_and_d_max_is_a_straight_arm() {
     use shoulderlab::motion::reach::reach_posture;
@@ -422,6 +422,8 @@ fn hold_is_path_independent_and_d_max_is_a_straight_arm() {
         let trial = synthesize_reach(&model, &full, &ReachTiming::default())
             .unwrap_or_else(|e| panic!("{full:?}: {e}"));
         let elbow = trial.postures[100].elbow_flexion.to_degrees();
-        assert!(elbow < 3.0, "{full:?}: elbow {elbow}° at d_max");
+        // d_max is the straight arm's reach at the best of 10 leans (0, 5°, … 45°); the hold's
+        // lean is continuous, so between two of them the elbow may stay a little bent.
+        assert!(elbow < 10.0, "{full:?}: elbow {elbow}° at d_max");
     }
 }

@@ -187,29 +187,40 @@ pub fn solve_arm_from(
             ..base
         })
     };
+    let grip_local = model.landmark(Bone::Hand, "grip").unwrap_or_default();
     let gh_of = |p: &Posture| model.pose(p).0.get(Bone::Humerus).origin;
-    let residual = |gh: &Vec3| arm_for(gh).map(|p| (gh_of(&p) - gh, p));
+    // The residual GH(arm(gh)) − gh, the arm, and the grip where that arm puts it.
+    let residual = |gh: &Vec3| {
+        arm_for(gh).map(|p| {
+            let (poses, _, _) = model.pose(&p);
+            let grip = poses.get(Bone::Hand).apply(&grip_local);
+            (poses.get(Bone::Humerus).origin - gh, p, grip)
+        })
+    };
     // Fixed-point iteration on GH (the rhythm moves GH little as the arm turns, a contraction
     // away from the hanging arm); near the hanging arm, where the plane of elevation and so the
     // rhythm turn fast, Newton steps on the same residual with a difference Jacobian.
     let mut gh = gh_of(&base);
     let mut posture = base;
     let mut converged = false;
+    let mut grip = Vec3::repeat(f64::INFINITY);
     for _ in 0..12 {
-        let (r, p) = residual(&gh)?;
+        let (r, p, g) = residual(&gh)?;
         posture = p;
-        if r.norm() < 1e-11 {
+        grip = g;
+        if r.norm() < 1e-10 {
             converged = true;
             break;
         }
         gh += r;
     }
     // Far out of reach (the clamped arm misses by more than 5 cm): no Newton steps.
-    let misses = (grip_position(model, &posture) - target).norm() > 0.05;
+    let misses = (grip - target).norm() > 0.05;
     for _ in 0..if converged || misses { 0 } else { 30 } {
-        let (r, p) = residual(&gh)?;
+        let (r, p, g) = residual(&gh)?;
         posture = p;
-        if r.norm() < 1e-11 {
+        grip = g;
+        if r.norm() < 1e-10 {
             break;
         }
         let h = 1e-7;
@@ -217,7 +228,7 @@ pub fn solve_arm_from(
         for k in 0..3 {
             let mut g = gh;
             g[k] += h;
-            let (rk, _) = residual(&g)?;
+            let (rk, _, _) = residual(&g)?;
             j.set_column(k, &((rk - r) / h));
         }
         let Some(step) = j.lu().solve(&(-r)) else {
@@ -225,7 +236,7 @@ pub fn solve_arm_from(
         };
         gh += step;
     }
-    let mut error_m = (grip_position(model, &posture) - target).norm();
+    let mut error_m = (grip - target).norm();
     if error_m >= IK_TOLERANCE_M && !misses {
         // Near full extension θ(GH) turns so fast that GH iterations cycle: solve for θ
         // instead (below).

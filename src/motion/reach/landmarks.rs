@@ -40,8 +40,13 @@ pub fn landmark_motion(
     source: &str,
 ) -> Motion {
     let mut landmarks: BTreeMap<String, Vec<Vec3>> = BTreeMap::new();
+    // Rest and hold frames repeat one posture: pose it once.
+    let mut last: Option<(Posture, crate::model::geometry::BonePoses)> = None;
     for p in postures {
-        let (poses, _, _) = model.pose(p);
+        let poses = match &last {
+            Some((q, poses)) if q == p => poses.clone(),
+            _ => model.pose(p).0,
+        };
         for (bone, name, out) in MOTION_LANDMARKS {
             let local = model.landmark(bone, name).unwrap_or_default();
             landmarks
@@ -49,6 +54,7 @@ pub fn landmark_motion(
                 .or_default()
                 .push(poses.get(bone).apply(&local));
         }
+        last = Some((*p, poses));
     }
     Motion {
         source: source.to_string(),

@@ -19,11 +19,13 @@
 //! **Home position.** The hand rests on the bench top in front of the subject
 //! ([`home_point`]), where it is supported; the dissertation gives no dimensions.
 
+use std::cell::Cell;
+
 use crate::math::{deg, Vec3};
 use crate::model::asset::Bone;
 use crate::model::geometry::{Model, Posture};
 
-use super::arm::{solve_arm, ArmChain};
+use super::arm::{solve_arm_from, ArmChain};
 use super::limits::{
     COMFORT_ELBOW_MIN_DEG, ELBOW_RANGE_DEG, MAX_TORSO_LEAN_AWAY_DEG, MAX_TORSO_LEAN_DEG,
 };
@@ -51,9 +53,19 @@ pub fn lean_azimuth(target: &Vec3) -> f64 {
     target.x.atan2(target.y).clamp(deg(-90.0), deg(90.0))
 }
 
-/// IK at a given torso lean towards (or away from) the target's azimuth.
-fn arm_at_lean(model: &Model, target: &Vec3, lean: f64) -> Option<ArmSolution> {
-    solve_arm(model, target, (lean, lean_azimuth(target)))
+/// IK at a given torso lean towards (or away from) the target's azimuth, its GH iteration
+/// started from `start`, the last posture found (the searches below try neighbouring leans one
+/// after another; each search starts from the hanging arm, so its answer depends on the target
+/// alone).
+fn arm_at_lean(
+    model: &Model,
+    target: &Vec3,
+    lean: f64,
+    start: &Cell<Posture>,
+) -> Option<ArmSolution> {
+    let s = solve_arm_from(model, target, (lean, lean_azimuth(target)), &start.get())?;
+    start.set(s.posture);
+    Some(s)
 }
 
 /// The least lean in (0, `limit`] (or [`limit`, 0) for a negative limit) at which `ok` holds,
@@ -98,11 +110,14 @@ fn too_close(model: &Model, target: &Vec3) -> bool {
 fn comfortable_lean(
     model: &Model,
     target: &Vec3,
+    start: &Cell<Posture>,
     max: f64,
     comfortable: &dyn Fn(f64) -> bool,
 ) -> Option<ArmSolution> {
     let comfort = deg(COMFORT_ELBOW_MIN_DEG);
-    let f = |t: f64| arm_at_lean(model, target, t).map(|s| (s.posture.elbow_flexion - comfort, s));
+    let f = |t: f64| {
+        arm_at_lean(model, target, t, start).map(|s| (s.posture.elbow_flexion - comfort, s))
+    };
     let mut lo = (0.0, f(0.0).map(|x| x.0));
     let mut hi = None;
     for k in 1..=9 {
@@ -118,7 +133,7 @@ fn comfortable_lean(
     let (mut b, mut fb, mut best) = hi?;
     let Some(mut fa) = lo.1 else {
         // Not reached at the lower end: bisect on "comfortable".
-        return least_lean(max, comfortable).and_then(|t| arm_at_lean(model, target, t));
+        return least_lean(max, comfortable).and_then(|t| arm_at_lean(model, target, t, start));
     };
     let mut a = lo.0;
     let mut side = 0;
@@ -151,32 +166,34 @@ fn comfortable_lean(
 /// The hold posture for `target` [m] (module docs: the torso leans only as far as the
 /// comfortable elbow minimum needs), or `None` if no lean reaches it.
 pub fn reach_posture(model: &Model, target: &Vec3) -> Option<ArmSolution> {
+    let start = &Cell::new(Posture::hanging());
     let comfort = deg(COMFORT_ELBOW_MIN_DEG);
     let max = deg(MAX_TORSO_LEAN_DEG);
-    let upright = arm_at_lean(model, target, 0.0);
+    let upright = arm_at_lean(model, target, 0.0, start);
     if let Some(s) = upright.filter(|s| s.posture.elbow_flexion >= comfort) {
         return Some(s);
     }
-    let reaches = |t: f64| arm_at_lean(model, target, t).is_some();
+    let reaches = |t: f64| arm_at_lean(model, target, t, start).is_some();
     if upright.is_none() && too_close(model, target) {
         // Too close for the elbow to fold to: lean away.
         let t = least_lean(-deg(MAX_TORSO_LEAN_AWAY_DEG), &reaches)?;
-        return arm_at_lean(model, target, t);
+        return arm_at_lean(model, target, t, start);
     }
-    let comfortable =
-        |t: f64| arm_at_lean(model, target, t).is_some_and(|s| s.posture.elbow_flexion >= comfort);
-    if let Some(s) = comfortable_lean(model, target, max, &comfortable) {
+    let comfortable = |t: f64| {
+        arm_at_lean(model, target, t, start).is_some_and(|s| s.posture.elbow_flexion >= comfort)
+    };
+    if let Some(s) = comfortable_lean(model, target, start, max, &comfortable) {
         return Some(s);
     }
     // Beyond the comfortable reach: full lean, the elbow opens (to 0° at d_max).
-    if let Some(s) = arm_at_lean(model, target, max) {
+    if let Some(s) = arm_at_lean(model, target, max, start) {
         return Some(s);
     }
     if upright.is_some() {
         return upright;
     }
     let t = least_lean(max, &reaches)?;
-    arm_at_lean(model, target, t)
+    arm_at_lean(model, target, t, start)
 }
 
 /// Farthest point [m from the seat centre] of the line along `u` that the grip reaches with a
@@ -221,9 +238,14 @@ fn straight_reach_at(model: &Model, u: &Vec3, lean: f64) -> Option<f64> {
 /// §2.2): the farthest point of the line the grip reaches with a straight elbow and the torso
 /// leaning towards it by one of 0, 5°, … [`MAX_TORSO_LEAN_DEG`] (for most lines the full lean).
 pub fn max_reach(model: &Model, u: &Vec3) -> f64 {
-    let d = (0..=9)
-        .filter_map(|k| straight_reach_at(model, u, deg(MAX_TORSO_LEAN_DEG) * k as f64 / 9.0))
-        .fold(0.0, f64::max);
+    let at = |k: usize| straight_reach_at(model, u, deg(MAX_TORSO_LEAN_DEG) * k as f64 / 9.0);
+    // Most lines reach farthest at full lean, the reach still growing towards it and beyond
+    // the upright reach: then the other leans need not be tried.
+    let (full, next, upright) = (at(9), at(8), at(0));
+    let d = match (full, next, upright) {
+        (Some(f), Some(n), u) if f > n && u.is_none_or(|u| f >= u) => f,
+        _ => (0..=9).filter_map(at).fold(0.0, f64::max),
+    };
     // 0.1 mm inside, so that the inverse kinematics, iterating GH on its own, reaches it.
     (d - 1e-4).max(0.0)
 }
