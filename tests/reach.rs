@@ -291,7 +291,7 @@ fn grid_trials() -> Vec<(
 /// ranges, and the humeral axial rotation inside the AAOS range (−70…90°) except for the two
 /// reaches up and behind the shoulder (A = 120°, E = 70°): NOT MET there, they reach 120–127°
 /// external (the swivel rule cannot lower it further); bounded here at 130° so that a worse
-/// rule is caught; MODEL.md §2.3.
+/// rule is caught; docs/model.md §2.3.
 #[test]
 fn grid_reaches_are_smooth_comfortable_and_in_range() {
     use shoulderlab::motion::reach::{axial_rotation, within_ranges, COMFORT_ELBOW_MIN_DEG};

@@ -1,4 +1,4 @@
-//! The exertion window (MODEL.md §2.3, §8): the span of a trial over which its per-trial
+//! The exertion window (docs/model.md §2.3, §8): the span of a trial over which its per-trial
 //! torque summaries (max, mean, integral; raw and over τS) and effort (eqs 7, 8) run. The
 //! dissertation recorded from the moment the hand (or load) left the home position on the
 //! bench to its return there, so a synthesized reach's window runs from lift-off to return and

@@ -1,4 +1,4 @@
-//! Inverse kinematics of the arm (MODEL.md §2.3): the posture that puts the grip on a point for
+//! Inverse kinematics of the arm (docs/model.md §2.3): the posture that puts the grip on a point for
 //! a given torso lean, with the elbow swivel set by a continuous, path-independent rule.
 //!
 //! In: a [`Model`], a grip target [m] (lab) and a torso lean. Out: an [`ArmSolution`] (or
@@ -15,7 +15,7 @@
 //!    rule, set through that offset, turned the humerus by over 100° near full extension.
 //! 3. GH moves with the humerus through the rhythm: steps 1–2 repeat to a fixed point of GH.
 //!
-//! **Swivel rule (Decision, MODEL.md §2.3).** The swivel angle is the rotation of the arm's
+//! **Swivel rule (Decision, docs/model.md §2.3).** The swivel angle is the rotation of the arm's
 //! plane about the shoulder–wrist axis (Kim et al. 2012, IEEE Trans Biomed Eng 59(6):1770).
 //! Here n(u) = R(s → u)·n₀: the flexion axis n₀ of a reference reach s (horizontal, 45°
 //! between forward and lateral in the thorax frame, elbow straight below the shoulder–grip
@@ -27,7 +27,7 @@
 //! lateral-back reaches, pointing forward-lateral for a reach straight up and backward for the
 //! hanging arm. Kim et al. (2012) predict the swivel from "the palm points to the head", Kang,
 //! Shimansky & He (2002) found it to vary by about 25° with the target; neither gives
-//! coefficients we could use, so this rule is ours (MODEL.md §2.3 Decision).
+//! coefficients we could use, so this rule is ours (docs/model.md §2.3 Decision).
 
 use crate::math::{rot_z, Euler321, Rot, Vec3};
 use crate::model::asset::Bone;
@@ -50,7 +50,7 @@ fn swivel_reference() -> Vec3 {
 /// less for upward reaches: ψ = ψ_max · max(0, b) · clamp(1 − 2 max(0, u_z), −1, 1) (0 for
 /// forward and cross-body reaches; for reaches up and behind the elbow swings the other way,
 /// which keeps their external rotation lowest). Coefficients chosen here to keep the humeral
-/// axial rotation of the study grid inside the AAOS range where it can be (MODEL.md §2.3). Reaching to the side and behind, the
+/// axial rotation of the study grid inside the AAOS range where it can be (docs/model.md §2.3). Reaching to the side and behind, the
 /// elbow lifts and the humerus turns inwards (without it the forearm would point up and the
 /// humerus would rotate externally by up to 135°, beyond the 90° AAOS limit).
 pub fn swivel_out(u: &Vec3) -> f64 {

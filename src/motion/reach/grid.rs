@@ -1,10 +1,10 @@
-//! The study grid of reach targets (MODEL.md §2.2, dissertation §2.3.7).
+//! The study grid of reach targets (docs/model.md §2.2, dissertation §2.3.7).
 //!
 //! In: azimuths, elevations, distances. Out: [`Target`]s.
 
 use super::types::Target;
 
-/// The dissertation's study grid (MODEL.md §2.2): 5 azimuths × 3 elevations × 2 distances,
+/// The dissertation's study grid (docs/model.md §2.2): 5 azimuths × 3 elevations × 2 distances,
 /// minus elevation 0 at azimuths −30° and 0° (occluded by the bench): 26 targets; with the three
 /// loads (0, 25, 50 %) these are the 78 unique reaches.
 pub fn dissertation_targets() -> Vec<Target> {

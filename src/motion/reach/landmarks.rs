@@ -1,5 +1,5 @@
 //! Landmark trajectories of a synthesized trial: the model posed frame by frame, written under
-//! the names a motion file uses (MODEL.md §2.3), so that a synthesized trial and a re-read one
+//! the names a motion file uses (docs/model.md §2.3), so that a synthesized trial and a re-read one
 //! go through the same pipeline.
 //!
 //! In: a [`Model`] and the postures. Out: a [`Motion`].

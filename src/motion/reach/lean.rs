@@ -1,10 +1,10 @@
-//! How torso and arm share a reach (MODEL.md §2.3): the hold posture of a target, the maximum
+//! How torso and arm share a reach (docs/model.md §2.3): the hold posture of a target, the maximum
 //! reach d_max along a target line and the home position on the bench.
 //!
 //! In: a [`Model`] and a target point [m] (lab). Out: the hold's [`ArmSolution`], d_max [m],
 //! the home point [m].
 //!
-//! **Torso lean (Decision, MODEL.md §2.3).** The torso leans about L5/S1 towards the target's
+//! **Torso lean (Decision, docs/model.md §2.3).** The torso leans about L5/S1 towards the target's
 //! azimuth (forward flexion, or a lateral bend for targets to the side) only as far as it must
 //! to keep the hold's elbow flexion at or above [`COMFORT_ELBOW_MIN_DEG`], up to
 //! [`MAX_TORSO_LEAN_DEG`]; where even the full lean does not give that (the last few per cent of

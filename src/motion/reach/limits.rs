@@ -1,4 +1,4 @@
-//! The documented limits of reach synthesis (MODEL.md §2.3): joint ranges, the comfortable
+//! The documented limits of reach synthesis (docs/model.md §2.3): joint ranges, the comfortable
 //! elbow minimum, the torso lean limits and the elbow-swivel parameters.
 //!
 //! In: nothing. Out: constants [deg] and [`within_ranges`], the check every synthesized

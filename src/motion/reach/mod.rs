@@ -1,4 +1,4 @@
-//! Reach synthesis (MODEL.md §2.2–§2.3): a seated subject reaches from a home position on the
+//! Reach synthesis (docs/model.md §2.2–§2.3): a seated subject reaches from a home position on the
 //! bench to a target, holds, and returns; arm posture by inverse kinematics of the model's own
 //! chain.
 //!
@@ -11,7 +11,7 @@
 //! (how torso and arm share a reach, d_max, the home position), [`trial`] (the timed trial),
 //! [`landmarks`] (landmark trajectories), [`grid`] (the study grid).
 //!
-//! Decisions (MODEL.md §2.3; each documented in its stage): the seat and manikin (the lab
+//! Decisions (docs/model.md §2.3; each documented in its stage): the seat and manikin (the lab
 //! origin is the seat-pan centre; the thorax stands on L5/S1 as the model asset places it,
 //! scaled with the subject, so the shoulder sits about 0.6 m above the seat for the mean male);
 //! the home position on the bench ([`lean::home_point`]); the elbow-swivel rule ([`arm`]); the

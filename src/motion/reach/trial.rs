@@ -1,4 +1,4 @@
-//! A synthesized reach trial (MODEL.md §2.3): home → target → home on a minimum-jerk path,
+//! A synthesized reach trial (docs/model.md §2.3): home → target → home on a minimum-jerk path,
 //! each frame posed by the arm's inverse kinematics.
 //!
 //! In: a [`Model`] (scaled to the subject), a [`Target`], [`ReachTiming`]. Out: a
@@ -10,7 +10,7 @@
 //! [`reach_posture`] of the target, the same posture a hold solved on its own gets; every other
 //! frame depends only on s and the target.
 //!
-//! **Hand path (Decision, MODEL.md §2.3).** The hand moves about the shoulder, not on a straight
+//! **Hand path (Decision, docs/model.md §2.3).** The hand moves about the shoulder, not on a straight
 //! line: its distance from the shoulder centre c (the hanging arm's GH, carried with the torso
 //! lean) and the azimuth and elevation of its direction from c change linearly with s
 //! ([`HandPath`]). A straight line from the bench to a target above and behind the shoulder
@@ -169,7 +169,7 @@ impl HandPath {
     }
 }
 
-/// Synthesize a reach trial (MODEL.md §2.3; module docs).
+/// Synthesize a reach trial (docs/model.md §2.3; module docs).
 pub fn synthesize_reach(
     model: &Model,
     target: &Target,

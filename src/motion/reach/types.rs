@@ -1,5 +1,5 @@
 //! The reach synthesis's data: a [`Target`], the [`ReachTiming`], the [`Phase`] of a frame,
-//! the [`SynthesizedTrial`] and the [`ReachError`] (MODEL.md §2.2–§2.3).
+//! the [`SynthesizedTrial`] and the [`ReachError`] (docs/model.md §2.2–§2.3).
 //!
 //! In: nothing (plain data). Out: the types the other stages of [`crate::motion::reach`] and the
 //! pipeline share.
@@ -8,7 +8,7 @@ use crate::math::{deg, Vec3};
 use crate::model::geometry::Posture;
 use crate::motion::Motion;
 
-/// A reach target (MODEL.md §2.2, dissertation §2.3.7).
+/// A reach target (docs/model.md §2.2, dissertation §2.3.7).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Target {
     /// Azimuth A [deg] from the sagittal plane, positive to the subject's right.
