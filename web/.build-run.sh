@@ -1,0 +1,105 @@
+#!/usr/bin/env bash
+# Build the browser version of ShoulderLab into web/pkg (then serve web/ with web/serve.sh).
+#
+# Needs (installs nothing itself):
+# - Debian's Rust, which can build std for wasm32 from source (rustup's toolchains here have no
+#   wasm32 target and cannot download one), and lld (/usr/bin/rust-lld links to it):
+#     apt-get install -y rustc-web cargo-web rust-web-src libstd-rust-web-dev lld-22
+# - wasm-bindgen-cli of exactly the wasm-bindgen version in Cargo.lock:
+#     cargo install wasm-bindgen-cli --version "$(web/build.sh --wasm-bindgen-version)"
+# Not wasm-opt: Debian's (binaryen 108) breaks the module.
+#
+# Environment: WASM_TARGET_DIR (default target/wasm32, kept apart from native builds, which must
+# not see -Zbuild-std), WASM_PROFILE (release, default: Cargo.toml's size-optimised
+# wasm-release profile; native-release: the plain release profile; or dev), WASM_KEEP_NAMES=1 (keep function
+# names in the module, for stack traces).
+set -euo pipefail
+repo="$(cd "$(dirname "$0")/.." && pwd)"
+cd "$repo"
+
+lock_version() {
+  awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); print; exit }' Cargo.lock
+}
+if [ "${1:-}" = "--wasm-bindgen-version" ]; then
+  lock_version
+  exit 0
+fi
+
+fail() { echo "web/build.sh: $*" >&2; exit 1; }
+
+# --dist DIR: also write a folder that any static host can serve (index.html and pkg/ with
+# relative paths). A DIR that exists must be empty or an earlier --dist folder.
+dist=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --dist)
+      [ $# -ge 2 ] && [ -n "$2" ] || fail "--dist needs a folder: web/build.sh --dist DIR"
+      dist="$2"; shift 2 ;;
+    --dist=*) dist="${1#--dist=}"; [ -n "$dist" ] || fail "--dist needs a folder"; shift ;;
+    *) fail "unknown argument \`$1\`; usage: web/build.sh [--dist DIR] (or --wasm-bindgen-version)" ;;
+  esac
+done
+if [ -n "$dist" ] && [ -e "$dist" ]; then
+  [ -d "$dist" ] || fail "--dist $dist exists and is not a folder"
+  if [ -n "$(ls -A "$dist")" ] && [ ! -e "$dist/.shoulderlab-dist" ]; then
+    fail "--dist $dist is not empty and was not written by --dist; choose an empty or new folder"
+  fi
+fi
+
+want="$(lock_version)"
+[ -n "$want" ] || fail "Cargo.lock names no wasm-bindgen version"
+[ -x /usr/bin/cargo ] && [ -x /usr/bin/rustc ] ||
+  fail "Debian's Rust is missing: apt-get install -y rustc-web cargo-web rust-web-src libstd-rust-web-dev lld-22"
+sysroot="$(/usr/bin/rustc --print sysroot)"
+[ -d "$sysroot/lib/rustlib/src/rust/library" ] ||
+  fail "the Rust library source for -Zbuild-std is missing ($sysroot/lib/rustlib/src): apt-get install -y rust-web-src"
+[ -e /usr/bin/rust-lld ] && /usr/bin/rust-lld -flavor wasm --version >/dev/null 2>&1 ||
+  fail "/usr/bin/rust-lld does not run: apt-get install -y lld-22"
+command -v wasm-bindgen >/dev/null ||
+  fail "wasm-bindgen is missing: cargo install wasm-bindgen-cli --version $want"
+have="$(wasm-bindgen --version | awk '{print $2}')"
+[ "$have" = "$want" ] ||
+  fail "wasm-bindgen $have does not match wasm-bindgen $want in Cargo.lock: cargo install wasm-bindgen-cli --version $want"
+
+target_dir="${WASM_TARGET_DIR:-$repo/target/wasm32}"
+profile="${WASM_PROFILE:-release}"
+case "$profile" in
+  # Cargo.toml's wasm-release: size-optimised, fat LTO, one codegen unit, stripped.
+  release) profile_flag=(--profile wasm-release); profile_dir=wasm-release ;;
+  native-release) profile_flag=(--release); profile_dir=release ;;
+  dev) profile_flag=(); profile_dir=debug ;;
+  *) fail "WASM_PROFILE must be release, native-release or dev, not $profile" ;;
+esac
+
+echo "web/build.sh: building the wasm ($profile, $(/usr/bin/rustc --version)) into $target_dir"
+# Debian's toolchain first on PATH (not rustup's proxies); RUSTC_BOOTSTRAP for -Zbuild-std.
+# No debug info in the browser build (the release profile keeps line tables for native
+# profiling).
+env PATH="/usr/bin:$PATH" RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc RUSTC_BOOTSTRAP=1 \
+  CARGO_TARGET_DIR="$target_dir" CARGO_PROFILE_RELEASE_DEBUG=false \
+  /usr/bin/cargo rustc --lib "${profile_flag[@]}" --target wasm32-unknown-unknown \
+  -Zbuild-std=std,panic_abort --crate-type cdylib
+
+wasm="$target_dir/wasm32-unknown-unknown/$profile_dir/shoulderlab.wasm"
+[ -f "$wasm" ] || fail "the build left no $wasm"
+rm -rf web/pkg
+# The name section (function names for stack traces, 2.5 MB) stays out unless WASM_KEEP_NAMES=1;
+# panic messages keep their file and line either way.
+names=(--remove-name-section)
+if [ "${WASM_KEEP_NAMES:-0}" = 1 ]; then names=(); fi
+wasm-bindgen --target web --no-typescript "${names[@]}" --out-dir web/pkg --out-name shoulderlab "$wasm"
+size=$(stat -c %s web/pkg/shoulderlab_bg.wasm)
+echo "web/build.sh: web/pkg/shoulderlab_bg.wasm is $size bytes ($(awk "BEGIN { printf \"%.1f\", $size / 1048576 }") MiB)"
+
+if [ -n "$dist" ]; then
+  mkdir -p "$dist"
+  rm -rf "$dist/pkg" "$dist/index.html"
+  cp web/index.html "$dist/index.html"
+  cp -r web/pkg "$dist/pkg"
+  cat >"$dist/.shoulderlab-dist" <<'NOTE'
+Written by ShoulderLab's web/build.sh --dist. Serve this folder as static files; the host must
+send pkg/shoulderlab_bg.wasm as application/wasm (for streaming instantiation) and
+pkg/shoulderlab.js as text/javascript. Share links are fragments (#subject=...) of index.html.
+NOTE
+  echo "web/build.sh: wrote a static site into $dist (index.html, pkg/)"
+fi
