@@ -9,7 +9,7 @@ use std::time::Duration;
 
 use super::{solver, ShoulderApp};
 use crate::scenario::Scenario;
-use crate::scene::{self, Scene, SceneOptions, SceneSource};
+use crate::scene::{self, BoneStyle, Scene, SceneOptions, SceneSource};
 
 impl ShoulderApp {
     /// Ask for the current scenario to be solved (superseding any solve in flight).
@@ -172,7 +172,10 @@ impl ShoulderApp {
         let src = SceneSource {
             model: &s.model,
             evaluation: &s.evaluation,
-            bones: &s.bones,
+            bones: match (&s.anatomical, self.settings.bones) {
+                (Some(a), BoneStyle::Anatomical) => a,
+                _ => &s.bones,
+            },
             stability_multiplier: s.scenario.theta,
         };
         let options = SceneOptions {

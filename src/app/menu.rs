@@ -1,5 +1,5 @@
 //! The menu bar: File (open a motion file, back to the synthesized reach, exports), View
-//! (named views, wrapping surfaces, muscle colours), Help; the solve progress, the status line
+//! (named views, wrapping surfaces, anatomical or procedural bones, muscle colours), Help; the solve progress, the status line
 //! and the warning line.
 //!
 //! In: the app's state. Out: menu actions.
@@ -8,7 +8,7 @@ use egui::Color32;
 
 use super::platform::Picker;
 use super::ShoulderApp;
-use crate::scene::{ColourSource, View};
+use crate::scene::{BoneStyle, ColourSource, View};
 
 impl ShoulderApp {
     pub(super) fn ui_menu(&mut self, ui: &mut egui::Ui) {
@@ -46,6 +46,18 @@ impl ShoulderApp {
                 }
                 ui.separator();
                 ui.checkbox(&mut self.settings.wraps, "Wrapping surfaces");
+                let mut anatomical = self.settings.bones == BoneStyle::Anatomical;
+                if ui
+                    .checkbox(&mut anatomical, "Anatomical bones (DAS4 meshes)")
+                    .on_hover_text("Off: the procedural bones built from the model's landmarks")
+                    .changed()
+                {
+                    self.settings.bones = if anatomical {
+                        BoneStyle::Anatomical
+                    } else {
+                        BoneStyle::Procedural
+                    };
+                }
                 ui.separator();
                 for c in ColourSource::ALL {
                     if ui

@@ -20,7 +20,7 @@ use crate::model::subject::Subject;
 use crate::motion::Motion;
 use crate::pipeline::{Evaluation, MotionSource, Pipeline, PipelineError, Progress};
 use crate::scenario::{Scenario, ScenarioError};
-use crate::scene::BoneMeshes;
+use crate::scene::{BoneMeshes, BoneStyle};
 
 /// A solved scenario.
 #[derive(Clone)]
@@ -31,8 +31,11 @@ pub struct Solved {
     pub evaluation: Arc<Evaluation>,
     /// The model it was evaluated with.
     pub model: Arc<Model>,
-    /// Bone meshes for the model.
+    /// Procedural bone meshes for the model (the fallback).
     pub bones: Arc<BoneMeshes>,
+    /// Anatomical bone meshes for the model (native: from the embedded asset; browser: none
+    /// until the asset beside the module has arrived).
+    pub anatomical: Option<Arc<BoneMeshes>>,
     /// Wall time of the evaluation.
     pub elapsed: Duration,
 }
@@ -68,7 +71,7 @@ pub struct Job {
 #[derive(Default)]
 pub struct SolveCore {
     pipeline: Option<Pipeline>,
-    model: Option<(Subject, AlphaCForm, Arc<Model>, Arc<BoneMeshes>)>,
+    model: Option<(Subject, AlphaCForm, Arc<Model>, ModelBones)>,
 }
 
 impl SolveCore {
@@ -122,7 +125,7 @@ impl SolveCore {
                 return Err(e.into());
             }
         };
-        let (model, bones) = match &self.model {
+        let (model, (bones, anatomical)) = match &self.model {
             Some((s, a, m, b)) if *s == trial.subject && *a == trial.alpha_c => {
                 (m.clone(), b.clone())
             }
@@ -133,7 +136,10 @@ impl SolveCore {
                 m.rhythm = Box::new(DickersonRhythm {
                     alpha_c: trial.alpha_c,
                 });
-                let bones = Arc::new(BoneMeshes::procedural(&m));
+                let bones = (
+                    Arc::new(BoneMeshes::procedural(&m)),
+                    anatomical_meshes(&m),
+                );
                 let m = Arc::new(m);
                 self.model = Some((
                     trial.subject.clone(),
@@ -149,8 +155,21 @@ impl SolveCore {
             evaluation: Arc::new(evaluation),
             model,
             bones,
+            anatomical,
             elapsed: started.elapsed(),
         })
+    }
+}
+
+/// The procedural and (where available) anatomical meshes of a model.
+type ModelBones = (Arc<BoneMeshes>, Option<Arc<BoneMeshes>>);
+
+/// The anatomical meshes of `m` from the embedded asset (none in the browser, which fetches
+/// the asset, or if the asset cannot be read: the procedural bones are shown then).
+fn anatomical_meshes(m: &Model) -> Option<Arc<BoneMeshes>> {
+    match BoneMeshes::of_style(m, BoneStyle::Anatomical) {
+        (b, None) if b.style == BoneStyle::Anatomical => Some(Arc::new(b)),
+        _ => None,
     }
 }
 

@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 
 use crate::scenario::Scenario;
-use crate::scene::{ColourSource, View};
+use crate::scene::{BoneStyle, ColourSource, View};
 
 /// Settings remembered between runs.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -18,6 +18,9 @@ pub struct Settings {
     pub view: View,
     /// Show the wrapping surfaces.
     pub wraps: bool,
+    /// Anatomical (DAS4-derived) or procedural bones.
+    #[serde(default)]
+    pub bones: BoneStyle,
     /// Playback speed factor.
     pub speed: f64,
     /// Loop playback.
@@ -35,6 +38,7 @@ impl Default for Settings {
             colour_by: ColourSource::NormalisedForce,
             view: View::Oblique,
             wraps: false,
+            bones: BoneStyle::Anatomical,
             speed: 1.0,
             looping: true,
             percent: true,

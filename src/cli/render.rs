@@ -11,7 +11,7 @@ use shoulderlab::motion::reach::Phase;
 use shoulderlab::pipeline::Evaluation;
 use shoulderlab::render::Offscreen;
 use shoulderlab::scene::{
-    self, meshio, BoneMeshes, Colormap, ColourSource, SceneOptions, SceneSource, View,
+    self, meshio, BoneMeshes, BoneStyle, Colormap, ColourSource, SceneOptions, SceneSource, View,
 };
 
 use super::args::TrialArgs;
@@ -61,6 +61,10 @@ pub struct RenderArgs {
     /// 4× multisampling (smoother edges; snapshots use none).
     #[arg(long)]
     pub msaa: bool,
+    /// Bone meshes: anatomical (derived from the DAS4 meshes; skull and jaw muted) or
+    /// procedural (shapes built from the model's landmarks).
+    #[arg(long, value_enum, default_value = "anatomical")]
+    pub bones: BonesArg,
     /// Replace a bone's mesh with a file: BONE=FILE (.vtp, .stl, .obj, in the bone's frame),
     /// e.g. humerus=rhumerus.vtp. Repeat for more bones.
     #[arg(long)]
@@ -68,6 +72,24 @@ pub struct RenderArgs {
     /// Metres per unit of the --bone-mesh files (0.001 for millimetres).
     #[arg(long, default_value_t = 1.0)]
     pub mesh_units: f32,
+}
+
+/// `--bones`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BonesArg {
+    /// The meshes derived from the DAS4 bone meshes.
+    Anatomical,
+    /// The procedural shapes.
+    Procedural,
+}
+
+impl From<BonesArg> for BoneStyle {
+    fn from(b: BonesArg) -> Self {
+        match b {
+            BonesArg::Anatomical => BoneStyle::Anatomical,
+            BonesArg::Procedural => BoneStyle::Procedural,
+        }
+    }
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32)> {
@@ -162,7 +184,10 @@ pub fn render(a: &RenderArgs) -> Result<()> {
     let mut pipeline = scenario.pipeline()?;
     let eval = pipeline.evaluate()?;
     let model = pipeline.model();
-    let mut bones = BoneMeshes::procedural(model);
+    let (mut bones, mesh_error) = BoneMeshes::of_style(model, a.bones.into());
+    if let Some(e) = mesh_error {
+        eprintln!("warning: the anatomical bone meshes cannot be read ({e}); drawing the procedural ones");
+    }
     for spec in &a.bone_mesh {
         let (name, file) = spec
             .split_once('=')

@@ -11,8 +11,10 @@
 //! frames::Skeleton   ── segment frames and landmarks of the reference body
 //! elements           ── 38 elements: merge (force-weighted centroids) or estimated; PCSA = F/σ
 //! ribcage, wraps     ── the wrap objects; landmarks, ligaments ── the bones' tables
+//! bone_meshes        ── the anatomical bone meshes (assets/model/bones.slbm), simplified
 //! ```
 
+mod bone_meshes;
 mod elements;
 mod error;
 mod estimated;
@@ -32,6 +34,7 @@ use std::path::{Path, PathBuf};
 
 use crate::math::Vec3;
 use crate::model::asset::{snake_case, ModelAsset, Reference, ELEMENT_NAMES};
+use crate::model::bone_mesh::BoneMeshAsset;
 
 use reference::ReferencePaths;
 use round::{r3, round_sig};
@@ -90,6 +93,23 @@ pub fn derive_asset(reference: &Path) -> Result<ModelAsset, DeriveError> {
         ligaments: ligaments::ligaments(&body, &elements),
         elements,
     })
+}
+
+/// Derive the anatomical bone meshes (`assets/model/bones.slbm`) from the DAS4 meshes in the
+/// reference directory, in the segment frames of the same reference body as [`derive_asset`].
+pub fn derive_bone_meshes(reference: &Path) -> Result<BoneMeshAsset, DeriveError> {
+    let paths = ReferencePaths::new(reference);
+    let markers = reference::read_markers(&paths.markers)?;
+    let joints = reference::read_joints(&paths.joints)?;
+    let meshes = reference::read_meshes(&paths)?;
+    let look = frames::Lookup {
+        paths: &paths,
+        markers: &markers,
+        joints: &joints,
+    };
+    let body = frames::Skeleton::build(&look, &meshes)?;
+    let acj = body.frames.clavicle_point(&body.ac_in_clavicle);
+    bone_meshes::bone_meshes(&paths, &joints, &body.frames, &acj)
 }
 
 /// The sources the asset cites.

@@ -2,6 +2,7 @@
 //! rhythm, posture, muscle paths with wrapping, moment arms and the force-on-bodies rule.
 
 pub mod asset;
+pub mod bone_mesh;
 #[cfg(feature = "derive")]
 pub mod derive;
 pub mod geometry;

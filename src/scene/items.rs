@@ -16,7 +16,7 @@ use super::mesh::{self, Mesh};
 use super::trial::muscle_value;
 use super::types::{
     mat4, v, Flags, Item, ItemId, ItemKind, Label, Legend, SceneOptions, SceneSource, Shape, BONE,
-    CONE, CONTACT, FLOOR, HIGHLIGHT, JOINT, LOAD, TARGET, UNSOLVED, WRAP,
+    CONE, CONTACT, CONTEXT_BONE, FLOOR, HIGHLIGHT, JOINT, LOAD, TARGET, UNSOLVED, WRAP,
 };
 use crate::equilibrium::glenoid_frame;
 use crate::model::asset::{Bone, WrapKind};
@@ -90,6 +90,22 @@ pub(super) fn bones(src: &SceneSource, geo: &GeometryFrame, out: &mut ItemList) 
                 value: None,
             });
         }
+    }
+    for (bone, mesh) in src.bones.context() {
+        out.items.push(Item {
+            id: ItemId(out.next_id),
+            kind: ItemKind::Bone(*bone),
+            name: "context".into(),
+            shape: Shape::Mesh(mesh.clone()),
+            world_from_local: mat4(geo.poses.get(*bone)),
+            colour: CONTEXT_BONE,
+            flags: Flags {
+                lit: true,
+                ..Flags::default()
+            },
+            value: None,
+        });
+        out.next_id += 1;
     }
 }
 

@@ -6,7 +6,8 @@
 //! In: the scaled [`Model`], the trial's [`Evaluation`], the stability multiplier ϑ used, a
 //! frame (or a time) and [`SceneOptions`]. Out: [`Scene`].
 //!
-//! - Bones: procedural meshes from the model's own landmarks ([`bones`]), or user meshes.
+//! - Bones: the anatomical meshes derived from the DAS4 meshes ([`anatomy`]; skull and jaw
+//!   muted), the procedural meshes from the model's own landmarks ([`bones`]), or user meshes.
 //! - Muscles: each element's wrapped path (docs/model.md §4.4–4.5) as a tube, coloured by
 //!   [`ColourSource`] through a [`Colormap`] (nMFP, dissertation eq 4.2, by default).
 //! - Wrapping surfaces (translucent), joint centres (drawn through bone), the GH contact force as
@@ -17,6 +18,7 @@
 //! what the trial gives (frame at a time, muscle values, colour ranges, bounds) in `trial.rs`;
 //! bounds and picking of a built scene in `pick.rs`.
 
+pub mod anatomy;
 pub mod bones;
 pub mod camera;
 pub mod colormap;
@@ -29,6 +31,7 @@ mod pick;
 mod trial;
 mod types;
 
+pub use anatomy::BoneStyle;
 pub use camera::{OrbitCamera, View};
 pub use colormap::{Colormap, ColourRange, ColourSource, Rgba};
 pub use mesh::Mesh;

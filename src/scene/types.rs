@@ -5,11 +5,13 @@ use std::sync::Arc;
 
 use glam::{Mat4, Vec3 as V3};
 
+use super::anatomy::{self, BoneStyle};
 use super::bones;
 use super::camera::{OrbitCamera, View};
 use super::colormap::{Colormap, ColourRange, ColourSource, Rgba};
 use super::mesh::Mesh;
 use crate::model::asset::Bone;
+use crate::model::bone_mesh::{BoneMeshAsset, BoneMeshError};
 use crate::model::geometry::Model;
 use crate::pipeline::Evaluation;
 
@@ -201,12 +203,18 @@ pub(super) const CONE: Rgba = [0.95, 0.55, 0.20, 0.22];
 pub(super) const LOAD: Rgba = [0.80, 0.45, 0.10, 1.0];
 pub(super) const TARGET: Rgba = [0.90, 0.15, 0.15, 0.45];
 pub(super) const FLOOR: Rgba = [0.78, 0.79, 0.82, 1.0];
+/// Colour of the context bones (skull, jaw; sRGB): a muted grey, so the shoulder stands out.
+pub(super) const CONTEXT_BONE: Rgba = [0.74, 0.74, 0.76, 1.0];
 pub(super) const BACKGROUND: Rgba = [0.96, 0.96, 0.97, 1.0];
 
 /// Bone meshes for a model, built once and shared by every frame's scene.
 #[derive(Clone, Debug)]
 pub struct BoneMeshes {
     meshes: Vec<(Bone, Arc<Mesh>)>,
+    /// Context meshes (skull, jaw), drawn muted and not pickable.
+    context: Vec<(Bone, Arc<Mesh>)>,
+    /// Which kind these are.
+    pub style: BoneStyle,
 }
 
 impl BoneMeshes {
@@ -217,7 +225,43 @@ impl BoneMeshes {
                 .into_iter()
                 .map(|(b, m)| (b, Arc::new(m)))
                 .collect(),
+            context: Vec::new(),
+            style: BoneStyle::Procedural,
         }
+    }
+
+    /// The anatomical meshes of `asset` (e.g. [`BoneMeshAsset::shipped`]) scaled to `model`'s
+    /// subject; a bone the asset lacks keeps its procedural mesh.
+    pub fn anatomical(model: &Model, asset: &BoneMeshAsset) -> Self {
+        let mut out = Self::procedural(model);
+        let (bones, context) = anatomy::anatomical_meshes(model, asset);
+        for (bone, mesh) in bones {
+            out.set(bone, mesh);
+        }
+        out.context = context.into_iter().map(|(b, m)| (b, Arc::new(m))).collect();
+        out.style = BoneStyle::Anatomical;
+        out
+    }
+
+    /// The meshes of `style`: anatomical from the shipped asset (native builds; the browser
+    /// fetches the asset and calls [`BoneMeshes::anatomical`]), or procedural. An unreadable
+    /// asset gives the procedural meshes and its error.
+    pub fn of_style(model: &Model, style: BoneStyle) -> (Self, Option<BoneMeshError>) {
+        match style {
+            BoneStyle::Procedural => (Self::procedural(model), None),
+            #[cfg(not(target_arch = "wasm32"))]
+            BoneStyle::Anatomical => match BoneMeshAsset::shipped() {
+                Ok(asset) => (Self::anatomical(model, &asset), None),
+                Err(e) => (Self::procedural(model), Some(e)),
+            },
+            #[cfg(target_arch = "wasm32")]
+            BoneStyle::Anatomical => (Self::procedural(model), None),
+        }
+    }
+
+    /// The context meshes (skull, jaw) with their bones.
+    pub fn context(&self) -> &[(Bone, Arc<Mesh>)] {
+        &self.context
     }
 
     /// Replace one bone's mesh (e.g. a user mesh read by [`meshio`], in the bone's frame [m]).

@@ -33,6 +33,12 @@ pub(super) struct ReferencePaths {
     pub scapula_mesh: PathBuf,
     pub ulna_mesh: PathBuf,
     pub clavicle_mesh: PathBuf,
+    /// The DAS4 model file (the thorax, ulna, radius and hand meshes' offset frames).
+    pub osim: PathBuf,
+    /// The DAS4 mesh folder.
+    pub geometry: PathBuf,
+    /// The DAS4 bodies table (which body carries which mesh).
+    pub bodies: PathBuf,
 }
 
 impl ReferencePaths {
@@ -52,6 +58,9 @@ impl ReferencePaths {
             scapula_mesh: geom.join("rscapula.vtp"),
             ulna_mesh: geom.join("rulna.vtp"),
             clavicle_mesh: geom.join("rclavicle.vtp"),
+            osim: das.join("das4_v4.osim"),
+            geometry: geom,
+            bodies: derived.join("bodies.csv"),
         }
     }
 }
@@ -125,6 +134,9 @@ pub(super) fn read_markers(path: &Path) -> Result<BTreeMap<String, Vec3>, Derive
 pub(super) struct Joint {
     pub parent_translation: Vec3,
     pub parent_orientation_xyz: Vec3,
+    /// The bodies it joins (the bone meshes follow the chain).
+    pub parent_body: String,
+    pub child_body: String,
 }
 
 /// DAS4 joints (`joints.csv`) by name.
@@ -136,6 +148,8 @@ pub(super) fn read_joints(path: &Path) -> Result<BTreeMap<String, Joint>, Derive
             let joint = Joint {
                 parent_translation: row.parse_with("parent_translation", parse3)?,
                 parent_orientation_xyz: row.parse_with("parent_orientation_xyz", parse3)?,
+                parent_body: row.text("parent_body")?.to_string(),
+                child_body: row.text("child_body")?.to_string(),
             };
             joints.insert(row.text("joint")?.to_string(), joint);
         }
