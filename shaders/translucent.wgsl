@@ -13,7 +13,7 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
     let facing = abs(dot(n, view));
     let l = normalize(globals.light);
     let key = abs(dot(n, l));
-    let rgb = min(base * (0.55 + 0.45 * key), vec3<f32>(1.0));
+    let rgb = depth_cue(min(base * (0.55 + 0.45 * key), vec3<f32>(1.0)), in.world);
     let alpha = clamp(in.colour.a * (1.0 + 1.5 * (1.0 - facing)), 0.0, 0.9);
     return vec4<f32>(to_target(rgb), alpha);
 }

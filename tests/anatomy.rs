@@ -135,7 +135,12 @@ fn the_meshes_fit_the_budget_and_are_well_formed() {
     }
     for p in &a.parts {
         assert_eq!(p.positions.len(), p.normals.len(), "{}", p.name);
-        assert!(p.triangle_count() > 100, "{}: {}", p.name, p.triangle_count());
+        assert!(
+            p.triangle_count() > 100,
+            "{}: {}",
+            p.name,
+            p.triangle_count()
+        );
         for n in &p.normals {
             let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
             assert!((l - 1.0).abs() < 1e-3, "{}: normal {n:?}", p.name);
@@ -187,7 +192,11 @@ fn gh_is_the_centre_of_the_humeral_head() {
         off * 1e3
     );
     assert!((0.018..0.030).contains(&r), "head radius {r}");
-    assert!(off < 0.005, "GH is {:.1} mm from the head centre", off * 1e3);
+    assert!(
+        off < 0.005,
+        "GH is {:.1} mm from the head centre",
+        off * 1e3
+    );
 }
 
 #[test]
@@ -232,9 +241,11 @@ fn ejc_lies_between_the_epicondyles() {
         .collect();
     assert!(slab.len() > 5);
     let range = |f: &dyn Fn(&Vec3) -> f64| {
-        slab.iter().map(|p| f(p)).fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-            (lo.min(v), hi.max(v))
-        })
+        slab.iter()
+            .map(|p| f(p))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                (lo.min(v), hi.max(v))
+            })
     };
     let (zlo, zhi) = range(&|p| p.z);
     let (ylo, yhi) = range(&|p| p.y);
@@ -256,7 +267,10 @@ fn the_meshes_scale_with_the_subject_as_the_landmarks_do() {
         assert_eq!(a.positions.len(), b.positions.len());
         for (p, q) in a.positions.iter().zip(&b.positions).step_by(97) {
             for k in 0..3 {
-                assert!((p[k] * 1.1 / 0.9 - q[k]).abs() < 1e-5, "{bone:?} {p:?} {q:?}");
+                assert!(
+                    (p[k] * 1.1 / 0.9 - q[k]).abs() < 1e-5,
+                    "{bone:?} {p:?} {q:?}"
+                );
             }
         }
     }

@@ -197,7 +197,18 @@ mod gpu_layout {
 
     #[test]
     fn globals_mirrors_the_wgsl_uniform() {
-        let rust = fields!(Globals: clip_from_world, eye, _pad0, light, encode_srgb);
+        let rust = fields!(
+            Globals: clip_from_world,
+            eye,
+            fog_start,
+            light,
+            encode_srgb,
+            fill,
+            fog_end,
+            rim,
+            fog_strength,
+            fog_colour
+        );
         for (pipeline, _, _) in PIPELINES {
             let module = parse(pipeline);
             let ty = find_struct(&module, "Globals");

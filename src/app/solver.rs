@@ -136,10 +136,7 @@ impl SolveCore {
                 m.rhythm = Box::new(DickersonRhythm {
                     alpha_c: trial.alpha_c,
                 });
-                let bones = (
-                    Arc::new(BoneMeshes::procedural(&m)),
-                    anatomical_meshes(&m),
-                );
+                let bones = (Arc::new(BoneMeshes::procedural(&m)), anatomical_meshes(&m));
                 let m = Arc::new(m);
                 self.model = Some((
                     trial.subject.clone(),

@@ -37,7 +37,7 @@ pub struct RenderArgs {
     /// Also encode the sequence as a video (needs ffmpeg on the PATH).
     #[arg(long)]
     pub video: Option<PathBuf>,
-    /// View: front, side, top, oblique.
+    /// View: front, back, side, top, oblique.
     #[arg(long, default_value = "oblique")]
     pub view: String,
     /// Image size WIDTHxHEIGHT [px].
@@ -139,7 +139,7 @@ fn bone_by_name(s: &str) -> Option<Bone> {
 pub fn render(a: &RenderArgs) -> Result<()> {
     let (width, height) = parse_size(&a.size)?;
     let view = View::from_name(&a.view)
-        .with_context(|| format!("--view {:?}: use front, side, top or oblique", a.view))?;
+        .with_context(|| format!("--view {:?}: use front, back, side, top or oblique", a.view))?;
     let colour_by = ColourSource::from_name(&a.colour_by).with_context(|| {
         format!(
             "--colour-by {:?}: use nmfp, force, stress or length",
@@ -186,7 +186,9 @@ pub fn render(a: &RenderArgs) -> Result<()> {
     let model = pipeline.model();
     let (mut bones, mesh_error) = BoneMeshes::of_style(model, a.bones.into());
     if let Some(e) = mesh_error {
-        eprintln!("warning: the anatomical bone meshes cannot be read ({e}); drawing the procedural ones");
+        eprintln!(
+            "warning: the anatomical bone meshes cannot be read ({e}); drawing the procedural ones"
+        );
     }
     for spec in &a.bone_mesh {
         let (name, file) = spec
@@ -251,9 +253,13 @@ pub fn render(a: &RenderArgs) -> Result<()> {
     let bar = indicatif::ProgressBar::new(n as u64);
     // One image per sample, whatever the rendering speed: the camera is fitted to the whole
     // trial once, so it does not move between frames.
-    let (lo, hi) = scene::trial_bounds(&src);
+    let points = scene::trial_points(&src);
     let options = SceneOptions {
-        camera: Some(scene::OrbitCamera::fit(view, lo, hi, options.aspect)),
+        camera: Some(scene::OrbitCamera::fit_points(
+            view,
+            &points,
+            options.aspect,
+        )),
         ..options
     };
     for f in 0..n {

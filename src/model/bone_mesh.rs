@@ -365,7 +365,10 @@ mod tests {
         };
         let b = BoneMeshAsset::decode(&a.encode()).expect("decodes");
         let (p, q) = (&a.parts[0], &b.parts[0]);
-        assert_eq!((q.name.as_str(), q.bone, q.context), ("tetra", Bone::Humerus, true));
+        assert_eq!(
+            (q.name.as_str(), q.bone, q.context),
+            ("tetra", Bone::Humerus, true)
+        );
         assert_eq!(p.indices, q.indices);
         for (x, y) in p.positions.iter().zip(&q.positions) {
             for k in 0..3 {

@@ -14,7 +14,9 @@
 
 use std::mem::{offset_of, size_of};
 
-/// The `Globals` uniform (shaders/prelude.wgsl `struct Globals`, group 0 binding 0), 96 bytes.
+/// The `Globals` uniform (shaders/prelude.wgsl `struct Globals`, group 0 binding 0), 144
+/// bytes: the camera, the three lights (key, fill, rim: directions towards them, lab frame)
+/// and the depth cue (a fade towards the background with the distance from the eye).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct Globals {
@@ -22,30 +24,89 @@ pub struct Globals {
     pub clip_from_world: [[f32; 4]; 4],
     /// Eye position, lab frame [m].
     pub eye: [f32; 3],
-    /// Padding (WGSL `_pad0`): `light` is a `vec3<f32>`, aligned to 16 bytes.
-    pub _pad0: f32,
+    /// Distance from the eye where the depth cue starts [m].
+    pub fog_start: f32,
     /// Unit direction towards the key light, lab frame [1].
     pub light: [f32; 3],
     /// 1 when the shader encodes sRGB itself (the target is a linear-unorm format, as egui's),
     /// 0 when the target's format encodes it.
     pub encode_srgb: f32,
+    /// Unit direction towards the fill light, lab frame [1].
+    pub fill: [f32; 3],
+    /// Distance from the eye where the depth cue reaches `fog_strength` [m].
+    pub fog_end: f32,
+    /// Unit direction towards the rim light (behind the subject), lab frame [1].
+    pub rim: [f32; 3],
+    /// Largest fraction of the background colour mixed in [1].
+    pub fog_strength: f32,
+    /// Background colour the depth cue fades to, linear RGB (alpha unused).
+    pub fog_colour: [f32; 4],
+}
+
+/// The lights and depth cue of a view (directions towards the lights, unit, lab frame).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Lighting {
+    /// Key light.
+    pub key: glam::Vec3,
+    /// Fill light (opposite side, weaker).
+    pub fill: glam::Vec3,
+    /// Rim light (from behind, outlines the silhouette).
+    pub rim: glam::Vec3,
+    /// Depth cue from `fog.0` to `fog.1` metres from the eye, at most `fog.2` of the
+    /// background.
+    pub fog: (f32, f32, f32),
+    /// Background, linear RGB.
+    pub background: [f32; 3],
+}
+
+impl Lighting {
+    /// A three-point rig fixed to the camera, so that every view is lit alike: the key from
+    /// above the camera's left shoulder, the fill low from the right, the rim from behind and
+    /// above; the depth cue spans `depth` = (nearest, farthest) scene distance from the eye
+    /// [m].
+    pub fn camera_rig(
+        eye: glam::Vec3,
+        target: glam::Vec3,
+        depth: (f32, f32),
+        background: [f32; 3],
+    ) -> Self {
+        let fwd = (target - eye).normalize_or(glam::Vec3::NEG_Y);
+        let right = fwd.cross(glam::Vec3::Z).normalize_or(glam::Vec3::X);
+        let up = right.cross(fwd);
+        let towards = |r: f32, u: f32, back: f32| {
+            (right * r + up * u - fwd * back).normalize_or(glam::Vec3::Z)
+        };
+        Self {
+            key: towards(-0.55, 0.75, 0.65),
+            fill: towards(0.8, -0.15, 0.55),
+            rim: towards(0.25, 0.55, -0.8),
+            fog: (depth.0, depth.1.max(depth.0 + 1e-3), 0.38),
+            background,
+        }
+    }
 }
 
 impl Globals {
-    /// The uniform for a camera `clip_from_world`, an eye at `eye` [m], a key light towards
-    /// `light` (unit) and a target that encodes sRGB (`target_is_srgb`) or not.
+    /// The uniform for a camera `clip_from_world`, an eye at `eye` [m], the `lighting` and a
+    /// target that encodes sRGB (`target_is_srgb`) or not.
     pub fn new(
         clip_from_world: glam::Mat4,
         eye: glam::Vec3,
-        light: glam::Vec3,
+        lighting: &Lighting,
         target_is_srgb: bool,
     ) -> Self {
+        let b = lighting.background;
         Self {
             clip_from_world: clip_from_world.to_cols_array_2d(),
             eye: eye.to_array(),
-            _pad0: 0.0,
-            light: light.to_array(),
+            fog_start: lighting.fog.0,
+            light: lighting.key.to_array(),
             encode_srgb: if target_is_srgb { 0.0 } else { 1.0 },
+            fill: lighting.fill.to_array(),
+            fog_end: lighting.fog.1,
+            rim: lighting.rim.to_array(),
+            fog_strength: lighting.fog.2,
+            fog_colour: [b[0], b[1], b[2], 1.0],
         }
     }
 }

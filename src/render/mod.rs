@@ -24,7 +24,7 @@ mod offscreen;
 mod pipelines;
 
 pub use context::GpuContext;
-pub use gpu_types::{Globals, LineVertex, MeshVertex};
+pub use gpu_types::{Globals, Lighting, LineVertex, MeshVertex};
 pub use offscreen::{Offscreen, PendingImage};
 pub use pipelines::Renderer;
 

@@ -6,7 +6,7 @@
 //! pass. Vertices are baked in world space on the CPU as [`MeshVertex`] / [`LineVertex`]; the
 //! camera and light go in the [`Globals`] uniform.
 
-use super::gpu_types::{Globals, LineVertex, MeshVertex};
+use super::gpu_types::{Globals, Lighting, LineVertex, MeshVertex};
 use super::DEPTH_FORMAT;
 use crate::scene::{Scene, Shape};
 use std::mem::size_of;
@@ -73,6 +73,33 @@ pub struct Renderer {
     /// MSAA sample count (1 = off).
     pub sample_count: u32,
     clear: [f32; 4],
+}
+
+/// sRGB → linear RGB.
+fn srgb_to_linear(c: [f32; 4]) -> [f32; 3] {
+    let lin = |c: f32| {
+        if c <= 0.04045 {
+            c / 12.92
+        } else {
+            ((c + 0.055) / 1.055).powf(2.4)
+        }
+    };
+    [lin(c[0]), lin(c[1]), lin(c[2])]
+}
+
+/// (nearest, farthest) distance of the vertices from `eye` [m]; (0, 1) for none.
+fn depth_range(vertices: &[MeshVertex], eye: glam::Vec3) -> (f32, f32) {
+    let (lo, hi) = vertices
+        .iter()
+        .fold((f32::INFINITY, 0.0f32), |(lo, hi), v| {
+            let d = glam::Vec3::from(v.position).distance(eye);
+            (lo.min(d), hi.max(d))
+        });
+    if lo.is_finite() {
+        (lo, hi)
+    } else {
+        (0.0, 1.0)
+    }
 }
 
 fn shader(device: &wgpu::Device, name: &str) -> wgpu::ShaderModule {
@@ -240,16 +267,6 @@ impl Renderer {
     ) {
         let cam = &scene.camera;
         let eye = cam.eye();
-        let light = (glam::Vec3::new(0.35, 0.8, 0.9)
-            + (eye - glam::Vec3::from(cam.target)).normalize_or_zero() * 0.6)
-            .normalize_or(glam::Vec3::Z);
-        let globals = Globals::new(
-            cam.clip_from_world(aspect),
-            eye,
-            light,
-            self.format.is_srgb(),
-        );
-        queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&globals));
 
         let mut opaque: Vec<MeshVertex> = Vec::new();
         let mut through: Vec<MeshVertex> = Vec::new();
@@ -300,6 +317,20 @@ impl Renderer {
                 }
             }
         }
+        // The lights follow the camera; the depth cue spans the opaque items' depth.
+        let lighting = Lighting::camera_rig(
+            eye,
+            glam::Vec3::from(cam.target),
+            depth_range(&opaque, eye),
+            srgb_to_linear(scene.background),
+        );
+        let globals = Globals::new(
+            cam.clip_from_world(aspect),
+            eye,
+            &lighting,
+            self.format.is_srgb(),
+        );
+        queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&globals));
         // Back to front; ties keep scene order, so the result is deterministic.
         translucent.sort_by(|a, b| b.0.total_cmp(&a.0));
         let translucent: Vec<MeshVertex> = translucent.into_iter().flat_map(|(_, v)| v).collect();

@@ -11,6 +11,8 @@ use glam::{Mat4, Vec3 as V3};
 pub enum View {
     /// From in front of the subject (looking posterior).
     Front,
+    /// From behind the subject (the scapula and the posterior muscles).
+    Back,
     /// From the subject's right.
     Side,
     /// From above.
@@ -22,12 +24,19 @@ pub enum View {
 
 impl View {
     /// All views, for menus.
-    pub const ALL: [View; 4] = [View::Front, View::Side, View::Top, View::Oblique];
+    pub const ALL: [View; 5] = [
+        View::Front,
+        View::Back,
+        View::Side,
+        View::Top,
+        View::Oblique,
+    ];
 
     /// Name for menus and command lines.
     pub fn name(self) -> &'static str {
         match self {
             View::Front => "front",
+            View::Back => "back",
             View::Side => "side",
             View::Top => "top",
             View::Oblique => "oblique",
@@ -44,6 +53,7 @@ impl View {
         let d = |x: f32| x.to_radians();
         match self {
             View::Front => (0.0, d(5.0)),
+            View::Back => (d(180.0), d(10.0)),
             View::Side => (d(90.0), d(5.0)),
             View::Top => (0.0, d(89.0)),
             View::Oblique => (d(40.0), d(22.0)),
@@ -80,18 +90,42 @@ impl Default for OrbitCamera {
 }
 
 impl OrbitCamera {
-    /// A camera looking from `view` at the bounding box (lo, hi), far enough for the box's
-    /// bounding sphere to fill the frame of aspect `aspect` (width / height).
+    /// A camera looking from `view` at the bounding box (lo, hi): [`OrbitCamera::fit_points`]
+    /// on its eight corners.
     pub fn fit(view: View, lo: V3, hi: V3, aspect: f32) -> Self {
+        let corners: Vec<V3> = (0..8)
+            .map(|c| {
+                V3::new(
+                    if c & 1 == 0 { lo.x } else { hi.x },
+                    if c & 2 == 0 { lo.y } else { hi.y },
+                    if c & 4 == 0 { lo.z } else { hi.z },
+                )
+            })
+            .collect();
+        Self::fit_points(view, &corners, aspect)
+    }
+
+    /// A camera looking from `view` at `points` [m], centred on their image and as close as
+    /// keeps them all within 92 % of the frame of aspect `aspect` (width / height). Fitting the
+    /// points themselves, not their box, lets the subject fill the picture in every view.
+    pub fn fit_points(view: View, points: &[V3], aspect: f32) -> Self {
         let (yaw, pitch) = view.angles();
-        let centre = (lo + hi) * 0.5;
-        let radius = ((hi - lo) * 0.5).length().max(0.05);
         let fov_y = 30f32.to_radians();
         let aspect = aspect.clamp(0.2, 5.0);
+        let finite: Vec<V3> = points.iter().copied().filter(|p| p.is_finite()).collect();
+        let (lo, hi) = finite.iter().fold(
+            (V3::splat(f32::INFINITY), V3::splat(f32::NEG_INFINITY)),
+            |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+        );
+        if finite.is_empty() {
+            return Self::default();
+        }
+        let centre = (lo + hi) * 0.5;
+        let radius = ((hi - lo) * 0.5).length().max(0.05);
         let half_y = fov_y * 0.5;
         let half_x = (half_y.tan() * aspect).atan();
-        // Start from the bounding sphere (always fits), then move in until the box's corners
-        // fill 96 % of the tighter side of the frame.
+        // Start from the bounding sphere (always fits), then alternately re-centre the image
+        // of the points and move in until they fill 92 % of the tighter side.
         let mut cam = Self {
             target: centre.to_array(),
             yaw,
@@ -99,29 +133,37 @@ impl OrbitCamera {
             distance: radius / half_y.min(half_x).sin(),
             fov_y,
         };
-        for _ in 0..4 {
+        for _ in 0..6 {
             let clip = cam.clip_from_world(aspect);
-            let mut extent = 0.0f32;
-            for corner in 0..8 {
-                let p = V3::new(
-                    if corner & 1 == 0 { lo.x } else { hi.x },
-                    if corner & 2 == 0 { lo.y } else { hi.y },
-                    if corner & 4 == 0 { lo.z } else { hi.z },
-                );
+            let (mut nlo, mut nhi) = (
+                glam::Vec2::splat(f32::INFINITY),
+                glam::Vec2::splat(f32::NEG_INFINITY),
+            );
+            for p in &finite {
                 let c = clip * p.extend(1.0);
                 if c.w <= 1e-6 {
-                    extent = f32::INFINITY;
-                    break;
+                    return cam;
                 }
-                extent = extent.max((c.x / c.w).abs()).max((c.y / c.w).abs());
+                let n = glam::Vec2::new(c.x / c.w, c.y / c.w);
+                nlo = nlo.min(n);
+                nhi = nhi.max(n);
             }
+            // Re-centre: move the target across the view by the image's offset.
+            let mid = (nlo + nhi) * 0.5;
+            let eye = cam.eye();
+            let fwd = (V3::from(cam.target) - eye).normalize_or(V3::NEG_Y);
+            let right = fwd.cross(V3::Z).normalize_or(V3::X);
+            let up = right.cross(fwd);
+            let half_h = cam.distance * half_y.tan();
+            let shift = right * mid.x * half_h * aspect + up * mid.y * half_h;
+            cam.target = (V3::from(cam.target) + shift).to_array();
+            let extent = ((nhi - nlo) * 0.5).max_element();
             if !extent.is_finite() || extent <= 0.0 {
                 break;
             }
-            // Perspective: screen extent scales about inversely with the distance to the
+            // Perspective: the image's extent scales about inversely with the distance to the
             // points; keep the eye outside the bounding sphere.
-            let target = 0.96;
-            let next = (cam.distance - radius) * extent / target + radius;
+            let next = (cam.distance - radius * 0.5) * extent / 0.92 + radius * 0.5;
             cam.distance = next.max(radius * 1.05);
         }
         cam

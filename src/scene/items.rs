@@ -101,6 +101,7 @@ pub(super) fn bones(src: &SceneSource, geo: &GeometryFrame, out: &mut ItemList) 
             colour: CONTEXT_BONE,
             flags: Flags {
                 lit: true,
+                translucent: true,
                 ..Flags::default()
             },
             value: None,

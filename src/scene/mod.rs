@@ -35,7 +35,7 @@ pub use anatomy::BoneStyle;
 pub use camera::{OrbitCamera, View};
 pub use colormap::{Colormap, ColourRange, ColourSource, Rgba};
 pub use mesh::Mesh;
-pub use trial::{default_range, frame_at_time, muscle_value, trial_bounds};
+pub use trial::{default_range, frame_at_time, muscle_value, trial_bounds, trial_points};
 
 pub use types::{
     BoneMeshes, Flags, Item, ItemId, ItemKind, Label, Legend, Scene, SceneError, SceneOptions,
@@ -101,8 +101,7 @@ pub fn build(src: &SceneSource, f: usize, options: &SceneOptions) -> Result<Scen
     }
 
     let camera = options.camera.unwrap_or_else(|| {
-        let (lo, hi) = trial_bounds(src);
-        OrbitCamera::fit(options.view, lo, hi, options.aspect)
+        OrbitCamera::fit_points(options.view, &trial_points(src), options.aspect)
     });
     Ok(Scene {
         items: out.items,

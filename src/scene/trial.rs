@@ -86,9 +86,61 @@ pub fn default_range(src: &SceneSource, source: ColourSource) -> ColourRange {
     }
 }
 
-/// Bounds of the skeleton over the whole trial [m] (joint centres, grip, thorax landmarks,
-/// target), so that a camera fitted to them stays still through an image sequence.
+/// Bounds of [`trial_points`] [m].
 pub fn trial_bounds(src: &SceneSource) -> (V3, V3) {
+    let pts = trial_points(src);
+    let (lo, hi) = pts.iter().fold(
+        (V3::splat(f32::INFINITY), V3::splat(f32::NEG_INFINITY)),
+        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+    );
+    if !lo.is_finite() {
+        return (V3::ZERO, V3::ONE);
+    }
+    (lo, hi)
+}
+
+/// The points the default camera frames, over the whole trial, so that it stays still through
+/// an image sequence [m]: the shoulder girdle, the arm and the hand path — the corners of the
+/// clavicle, scapula, humerus, forearm and hand meshes' boxes in their poses (at most 24 frames
+/// of the trial), the thorax landmarks and the target; not the whole thorax, the skull or the
+/// floor.
+pub fn trial_points(src: &SceneSource) -> Vec<V3> {
+    let geo = &src.evaluation.geometry;
+    let step = geo.len().div_ceil(24).max(1);
+    let mut out = Vec::new();
+    let moving = [
+        Bone::Clavicle,
+        Bone::Scapula,
+        Bone::Humerus,
+        Bone::Forearm,
+        Bone::Hand,
+    ];
+    for (k, g) in geo.iter().enumerate() {
+        if k % step != 0 && k + 1 != geo.len() {
+            continue;
+        }
+        for bone in moving {
+            let Some((lo, hi)) = src.bones.get(bone).and_then(|mesh| mesh.bounds()) else {
+                continue;
+            };
+            let pose = super::types::mat4(g.poses.get(bone));
+            for c in 0..8 {
+                let p = V3::new(
+                    if c & 1 == 0 { lo.x } else { hi.x },
+                    if c & 2 == 0 { lo.y } else { hi.y },
+                    if c & 4 == 0 { lo.z } else { hi.z },
+                );
+                out.push(pose.transform_point3(p));
+            }
+        }
+    }
+    out.extend(landmark_points(src));
+    out
+}
+
+/// The joint centres, grip and thorax landmarks over the trial (every frame), and the target
+/// [m].
+fn landmark_points(src: &SceneSource) -> Vec<V3> {
     let m = src.model;
     let marks = [
         (Bone::Thorax, "C7"),
@@ -102,25 +154,16 @@ pub fn trial_bounds(src: &SceneSource) -> (V3, V3) {
         (Bone::Hand, "WJC"),
         (Bone::Hand, "grip"),
     ];
-    let mut lo = V3::splat(f32::INFINITY);
-    let mut hi = V3::splat(f32::NEG_INFINITY);
+    let mut out = Vec::new();
     for g in &src.evaluation.geometry {
         for (bone, name) in marks {
             if let Some(p) = m.landmark(bone, name) {
-                let q = v(g.poses.get(bone).apply(&p));
-                lo = lo.min(q);
-                hi = hi.max(q);
+                out.push(v(g.poses.get(bone).apply(&p)));
             }
         }
     }
     if let Some(t) = src.evaluation.target_point {
-        lo = lo.min(v(t));
-        hi = hi.max(v(t));
+        out.push(v(t));
     }
-    if !lo.is_finite() {
-        return (V3::ZERO, V3::ONE);
-    }
-    // Room for the other shoulder's half of the thorax, and the bone surfaces.
-    let pad = 0.06 * m.scale as f32;
-    (lo - V3::splat(pad), hi + V3::splat(pad))
+    out
 }

@@ -203,8 +203,9 @@ pub(super) const CONE: Rgba = [0.95, 0.55, 0.20, 0.22];
 pub(super) const LOAD: Rgba = [0.80, 0.45, 0.10, 1.0];
 pub(super) const TARGET: Rgba = [0.90, 0.15, 0.15, 0.45];
 pub(super) const FLOOR: Rgba = [0.78, 0.79, 0.82, 1.0];
-/// Colour of the context bones (skull, jaw; sRGB): a muted grey, so the shoulder stands out.
-pub(super) const CONTEXT_BONE: Rgba = [0.74, 0.74, 0.76, 1.0];
+/// Colour of the context bones (skull, jaw; sRGB): a translucent grey, so the shoulder and the
+/// neck muscles behind stand out.
+pub(super) const CONTEXT_BONE: Rgba = [0.70, 0.71, 0.74, 0.30];
 pub(super) const BACKGROUND: Rgba = [0.96, 0.96, 0.97, 1.0];
 
 /// Bone meshes for a model, built once and shared by every frame's scene.

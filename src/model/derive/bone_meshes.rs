@@ -42,16 +42,76 @@ struct PartSpec {
 /// shoulder and arm bones are kept whole (DAS4 ships them with 350–1500 triangles each), the
 /// spine and the hand (27 bones, 131k triangles) are simplified.
 const PARTS: [PartSpec; 10] = [
-    PartSpec { name: "ribs", bone: Bone::Thorax, context: false, files: Some(&["ground_ribs.vtp"]), max_triangles: 6000 },
-    PartSpec { name: "spine", bone: Bone::Thorax, context: false, files: Some(&["ground_spine.vtp"]), max_triangles: 6000 },
-    PartSpec { name: "skull", bone: Bone::Thorax, context: true, files: Some(&["ground_skull.vtp"]), max_triangles: 4000 },
-    PartSpec { name: "jaw", bone: Bone::Thorax, context: true, files: Some(&["ground_jaw.vtp"]), max_triangles: 2000 },
-    PartSpec { name: "clavicle", bone: Bone::Clavicle, context: false, files: Some(&["rclavicle.vtp"]), max_triangles: 4000 },
-    PartSpec { name: "scapula", bone: Bone::Scapula, context: false, files: Some(&["rscapula.vtp"]), max_triangles: 4000 },
-    PartSpec { name: "humerus", bone: Bone::Humerus, context: false, files: Some(&["rhumerus.vtp"]), max_triangles: 4000 },
-    PartSpec { name: "ulna", bone: Bone::Forearm, context: false, files: Some(&["rulna.vtp"]), max_triangles: 4000 },
-    PartSpec { name: "radius", bone: Bone::Forearm, context: false, files: Some(&["rradius.vtp"]), max_triangles: 4000 },
-    PartSpec { name: "hand", bone: Bone::Hand, context: false, files: None, max_triangles: 16000 },
+    PartSpec {
+        name: "ribs",
+        bone: Bone::Thorax,
+        context: false,
+        files: Some(&["ground_ribs.vtp"]),
+        max_triangles: 6000,
+    },
+    PartSpec {
+        name: "spine",
+        bone: Bone::Thorax,
+        context: false,
+        files: Some(&["ground_spine.vtp"]),
+        max_triangles: 6000,
+    },
+    PartSpec {
+        name: "skull",
+        bone: Bone::Thorax,
+        context: true,
+        files: Some(&["ground_skull.vtp"]),
+        max_triangles: 4000,
+    },
+    PartSpec {
+        name: "jaw",
+        bone: Bone::Thorax,
+        context: true,
+        files: Some(&["ground_jaw.vtp"]),
+        max_triangles: 2000,
+    },
+    PartSpec {
+        name: "clavicle",
+        bone: Bone::Clavicle,
+        context: false,
+        files: Some(&["rclavicle.vtp"]),
+        max_triangles: 4000,
+    },
+    PartSpec {
+        name: "scapula",
+        bone: Bone::Scapula,
+        context: false,
+        files: Some(&["rscapula.vtp"]),
+        max_triangles: 4000,
+    },
+    PartSpec {
+        name: "humerus",
+        bone: Bone::Humerus,
+        context: false,
+        files: Some(&["rhumerus.vtp"]),
+        max_triangles: 4000,
+    },
+    PartSpec {
+        name: "ulna",
+        bone: Bone::Forearm,
+        context: false,
+        files: Some(&["rulna.vtp"]),
+        max_triangles: 4000,
+    },
+    PartSpec {
+        name: "radius",
+        bone: Bone::Forearm,
+        context: false,
+        files: Some(&["rradius.vtp"]),
+        max_triangles: 4000,
+    },
+    PartSpec {
+        name: "hand",
+        bone: Bone::Hand,
+        context: false,
+        files: None,
+        max_triangles: 16000,
+    },
 ];
 
 /// The DAS4 bodies of the arm and trunk; every other body carrying a mesh is a hand bone.
@@ -118,7 +178,10 @@ pub(super) fn bone_meshes(
                 .map(|p| place(p).map(|q| [q.x as f32, q.y as f32, q.z as f32]))
                 .collect::<Option<Vec<_>>>()
                 .ok_or_else(|| {
-                    err(&paths.joints, format!("body {body} of {file} is not below the radius"))
+                    err(
+                        &paths.joints,
+                        format!("body {body} of {file} is not below the radius"),
+                    )
                 })?;
             let positions = if spec.bone == Bone::Clavicle {
                 fit_clavicle(&positions, acj_in_clavicle)
@@ -171,9 +234,11 @@ fn fit_clavicle(positions: &[[f32; 3]], acj: &Vec3) -> Vec<[f32; 3]> {
         .iter()
         .map(|p| Vec3::new(p[0] as f64, p[1] as f64, p[2] as f64))
         .collect();
-    let (lo, hi) = pts.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
-        (lo.min(p.x), hi.max(p.x))
-    });
+    let (lo, hi) = pts
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+            (lo.min(p.x), hi.max(p.x))
+        });
     let centroid = |keep: &dyn Fn(&Vec3) -> bool| -> Vec3 {
         let sel: Vec<&Vec3> = pts.iter().filter(|p| keep(p)).collect();
         sel.iter().copied().sum::<Vec3>() / sel.len().max(1) as f64
@@ -228,7 +293,13 @@ fn weld(positions: &[[f32; 3]], indices: &[u32]) -> (Vec<[f32; 3]>, Vec<u32>) {
 /// Orient outwards (positive enclosed volume), compute smooth normals, reorder for the vertex
 /// cache and drop unused vertices.
 fn finish(positions: &[[f32; 3]], mut indices: Vec<u32>) -> BonePart {
-    let p = |i: u32| Vec3::new(positions[i as usize][0] as f64, positions[i as usize][1] as f64, positions[i as usize][2] as f64);
+    let p = |i: u32| {
+        Vec3::new(
+            positions[i as usize][0] as f64,
+            positions[i as usize][1] as f64,
+            positions[i as usize][2] as f64,
+        )
+    };
     let volume: f64 = indices
         .chunks_exact(3)
         .map(|t| p(t[0]).dot(&p(t[1]).cross(&p(t[2]))))
@@ -317,7 +388,10 @@ fn read_offsets(path: &std::path::Path) -> Result<BTreeMap<String, Offset>, Deri
             .map_err(|_| err(path, format!("offset frame {what} is not three numbers")))?;
         match v[..] {
             [x, y, z] => Ok(Vec3::new(x, y, z)),
-            _ => Err(err(path, format!("offset frame {what} is not three numbers"))),
+            _ => Err(err(
+                path,
+                format!("offset frame {what} is not three numbers"),
+            )),
         }
     };
     let mut out = BTreeMap::new();
@@ -326,8 +400,14 @@ fn read_offsets(path: &std::path::Path) -> Result<BTreeMap<String, Offset>, Deri
         let Some(mesh) = between(block, "<mesh_file>", "</mesh_file>") else {
             continue;
         };
-        let translation = three(between(block, "<translation>", "</translation>"), "translation")?;
-        let orientation = three(between(block, "<orientation>", "</orientation>"), "orientation")?;
+        let translation = three(
+            between(block, "<translation>", "</translation>"),
+            "translation",
+        )?;
+        let orientation = three(
+            between(block, "<orientation>", "</orientation>"),
+            "orientation",
+        )?;
         out.insert(
             mesh,
             Offset {
