@@ -133,7 +133,17 @@ fn scrubbing_moves_the_cursor_and_selecting_highlights() {
         .find(|i| i.kind == shoulderlab::scene::ItemKind::Muscle(22))
         .expect("anterior deltoid");
     assert!(item.flags.highlighted);
-    assert_eq!(item.colour, shoulderlab::scene::HIGHLIGHT);
+    // Outlined in the highlight colour, and labelled with its force.
+    let outline = scene
+        .items
+        .iter()
+        .find(|i| i.kind == item.kind && i.flags.translucent)
+        .expect("outline");
+    assert_eq!(outline.colour[..3], shoulderlab::scene::HIGHLIGHT[..3]);
+    assert!(scene
+        .labels
+        .iter()
+        .any(|l| l.item == item.id && l.text.contains(" N, ")));
     h.snapshot("app_muscle_selected");
 }
 

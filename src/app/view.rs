@@ -1,5 +1,6 @@
 //! The 3D view panel: orbit and zoom, picking (hover a muscle for its force, click to select),
-//! the scene drawn through [`super::viewport::Viewport`], the colour legend and warnings.
+//! the scene drawn through [`super::viewport::Viewport`], the colour legend, warnings and the
+//! scene's labels (the highlighted muscle's name and force).
 //!
 //! In: the scene at the cursor and the pointer. Out: camera, hover and selection; the view.
 
@@ -153,6 +154,24 @@ impl ShoulderApp {
                 font.clone(),
                 Color32::from_rgb(190, 30, 30),
             );
+        }
+        // Labels (the highlighted muscle's name and force), on a pale plate for legibility.
+        for label in &scene.labels {
+            let (x, y, visible) =
+                scene
+                    .camera
+                    .project(glam::Vec3::from(label.anchor), rect.width(), rect.height());
+            if visible {
+                let at = rect.min + egui::vec2(x + 6.0, y - 6.0);
+                let galley = painter.layout_no_wrap(
+                    label.text.clone(),
+                    egui::FontId::proportional(13.0),
+                    Color32::from_rgb(30, 30, 36),
+                );
+                let plate = egui::Rect::from_min_size(at, galley.size()).expand(3.0);
+                painter.rect_filled(plate, 3.0, Color32::from_white_alpha(215));
+                painter.galley(at, galley, Color32::from_rgb(30, 30, 36));
+            }
         }
         self.last_scene = Some(scene);
     }

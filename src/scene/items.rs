@@ -13,6 +13,7 @@ use glam::{Mat4, Vec3 as V3};
 
 use super::colormap::{ColourRange, ColourSource, Rgba};
 use super::mesh::{self, Mesh};
+use super::muscle_tube::{muscle_radius, muscle_tube};
 use super::trial::muscle_value;
 use super::types::{
     mat4, v, Flags, Item, ItemId, ItemKind, Label, Legend, SceneOptions, SceneSource, Shape, BONE,
@@ -27,8 +28,10 @@ use crate::pipeline::FrameResult;
 pub(super) struct ItemList {
     /// Items in drawing order.
     pub items: Vec<Item>,
-    /// Muscle labels (when asked for).
+    /// Muscle labels (when asked for, and the highlighted muscle's).
     pub labels: Vec<Label>,
+    /// The highlighted muscle's outline, pushed after the other items ([`ItemList::finish`]).
+    halos: Vec<Item>,
     next_id: u32,
 }
 
@@ -37,7 +40,17 @@ impl ItemList {
         Self {
             items: Vec::new(),
             labels: Vec::new(),
+            halos: Vec::new(),
             next_id: 200,
+        }
+    }
+
+    /// Append the outlines with the next ids; the items are complete then.
+    pub fn finish(&mut self) {
+        for mut h in std::mem::take(&mut self.halos) {
+            h.id = ItemId(self.next_id);
+            self.next_id += 1;
+            self.items.push(h);
         }
     }
 
@@ -64,11 +77,6 @@ impl ItemList {
         let last = self.items.len() - 1;
         &mut self.items[last]
     }
-}
-
-/// Muscle tube radius [m] for an element of PCSA `pcsa_cm2` (thicker for bigger muscles).
-fn muscle_radius(pcsa_cm2: f64, scale: f64, width: f32) -> f32 {
-    ((0.0022 + 0.001 * pcsa_cm2.max(0.0).sqrt()) * scale) as f32 * width
 }
 
 /// The bones' meshes in their poses.
@@ -126,7 +134,6 @@ pub(super) fn muscles(
         let Some(path) = geo.paths.get(i) else {
             continue;
         };
-        let pts: Vec<V3> = path.points.iter().map(|p| v(p.p)).collect();
         let radius = muscle_radius(el.pcsa_cm2, m.scale, options.muscle_width);
         let value = muscle_value(src, options.colour_by, f, i);
         let needs_solution = options.colour_by != ColourSource::Length;
@@ -143,16 +150,42 @@ pub(super) fn muscles(
             colour = *c;
         }
         let highlighted = options.highlight == Some(el.number);
-        let mesh = mesh::tube(&pts, if highlighted { radius * 1.6 } else { radius }, 8);
+        let mesh = muscle_tube(m, geo, path, radius);
         let id = ItemId(100 + el.number as u32);
-        if options.labels {
-            if let Some(mid) = pts.get(pts.len() / 2) {
-                out.labels.push(Label {
-                    text: el.name.clone(),
-                    anchor: mid.to_array(),
-                    item: id,
-                });
-            }
+        let mid = path.points.get(path.points.len() / 2).map(|p| v(p.p));
+        if let (Some(mid), true) = (mid, options.labels || highlighted) {
+            // The highlighted muscle's label gives its force too.
+            let text = if highlighted && (!needs_solution || solved) {
+                let nmfp = muscle_value(src, ColourSource::NormalisedForce, f, i);
+                let force = muscle_value(src, ColourSource::Force, f, i);
+                format!("{} {}: {force:.0} N, {:.1} %", el.number, el.name, nmfp * 100.0)
+            } else {
+                el.name.clone()
+            };
+            out.labels.push(Label {
+                text,
+                anchor: mid.to_array(),
+                item: id,
+            });
+        }
+        if highlighted {
+            // Outline: a translucent shell round the tube, whose grazing edges the translucent
+            // shader makes opaque; the tube keeps its value colour.
+            out.halos.push(Item {
+                id: ItemId(0),
+                kind: ItemKind::Muscle(el.number),
+                name: format!("{} outline", el.name),
+                shape: Shape::Mesh(Arc::new(muscle_tube(m, geo, path, radius * 1.7))),
+                world_from_local: Mat4::IDENTITY,
+                colour: [HIGHLIGHT[0], HIGHLIGHT[1], HIGHLIGHT[2], 0.35],
+                flags: Flags {
+                    translucent: true,
+                    lit: true,
+                    highlighted: true,
+                    ..Flags::default()
+                },
+                value: None,
+            });
         }
         out.items.push(Item {
             id,
@@ -160,7 +193,7 @@ pub(super) fn muscles(
             name: el.name.clone(),
             shape: Shape::Mesh(Arc::new(mesh)),
             world_from_local: Mat4::IDENTITY,
-            colour: if highlighted { HIGHLIGHT } else { colour },
+            colour,
             flags: Flags {
                 lit: true,
                 pickable: true,
@@ -288,8 +321,7 @@ pub(super) fn target(src: &SceneSource, out: &mut ItemList) {
     }
 }
 
-/// The floor grid: the seat plane (z = 0), 10 cm squares, unlit lines. It takes the next id
-/// without consuming it (it is the last item).
+/// The floor grid: the seat plane (z = 0), 10 cm squares, unlit lines, with the next id.
 pub(super) fn floor(out: &mut ItemList) {
     let mut lines = Vec::new();
     let (lo, hi) = (-0.3f32, 0.7f32);
@@ -311,6 +343,7 @@ pub(super) fn floor(out: &mut ItemList) {
         flags: Flags::default(),
         value: None,
     });
+    out.next_id += 1;
 }
 
 /// The muscle colour legend for `range` (SI unit of the source), in the display unit.

@@ -8,7 +8,8 @@
 //!
 //! - Bones: the anatomical meshes derived from the DAS4 meshes ([`anatomy`]; skull and jaw
 //!   muted), the procedural meshes from the model's own landmarks ([`bones`]), or user meshes.
-//! - Muscles: each element's wrapped path (docs/model.md §4.4–4.5) as a tube, coloured by
+//! - Muscles: each element's wrapped path (docs/model.md §4.4–4.5) as a fusiform tube whose
+//!   radius follows its PCSA ([`muscle_tube`]; the highlighted one outlined and labelled), coloured by
 //!   [`ColourSource`] through a [`Colormap`] (nMFP, dissertation eq 4.2, by default).
 //! - Wrapping surfaces (translucent), joint centres (drawn through bone), the GH contact force as
 //!   an arrow inside the stability cone (the octagonal pyramid spanned by the eight directions
@@ -25,6 +26,7 @@ pub mod colormap;
 pub mod image;
 mod items;
 pub mod mesh;
+pub mod muscle_tube;
 pub mod meshio;
 pub mod overlay;
 mod pick;
@@ -99,6 +101,7 @@ pub fn build(src: &SceneSource, f: usize, options: &SceneOptions) -> Result<Scen
     if options.floor {
         items::floor(&mut out);
     }
+    out.finish();
 
     let camera = options.camera.unwrap_or_else(|| {
         OrbitCamera::fit_points(options.view, &trial_points(src), options.aspect)
