@@ -278,14 +278,18 @@ pub(super) fn contact_force(
     let magnitude = force.norm() as f32;
     if solved && magnitude > 1e-6 {
         // 1 kN ↦ 6 cm, at most the cone's depth × 1.4.
-        let l = (magnitude * 6e-5).min(len * 1.4).max(0.01);
+        let l = (magnitude * 6e-5).min(len * 1.4).max(0.03);
         let tip = apex + v(force / force.norm()) * l;
+        // Drawn through the bone (it starts inside the joint), so it stays legible with the
+        // anatomical meshes.
         out.push_mesh(
             ItemKind::ContactForce,
             &format!("GH contact force {magnitude:.0} N"),
-            mesh::arrow(apex, tip, 0.0025 * m.scale as f32, 10),
+            mesh::arrow(apex, tip, 0.0035 * m.scale as f32, 10),
             CONTACT,
-        );
+        )
+        .flags
+        .overlay = true;
     }
 }
 
@@ -306,6 +310,27 @@ pub(super) fn hand_load(src: &SceneSource, geo: &GeometryFrame, out: &mut ItemLi
             mesh::arrow(g, g - V3::Z * l, 0.003 * m.scale as f32, 10),
             LOAD,
         );
+        // Its line of action: dashed, 25 cm above and below the grip.
+        let reach = 0.25 * m.scale as f32;
+        let dash = 0.012 * m.scale as f32;
+        let mut lines = Vec::new();
+        let mut z = -reach;
+        while z < reach {
+            lines.push((g + V3::Z * z).to_array());
+            lines.push((g + V3::Z * (z + dash).min(reach)).to_array());
+            z += 2.0 * dash;
+        }
+        out.items.push(Item {
+            id: ItemId(out.next_id),
+            kind: ItemKind::HandLoad,
+            name: "hand load line of action".into(),
+            shape: Shape::Lines(lines),
+            world_from_local: Mat4::IDENTITY,
+            colour: LOAD,
+            flags: Flags::default(),
+            value: None,
+        });
+        out.next_id += 1;
     }
 }
 
@@ -349,11 +374,28 @@ pub(super) fn floor(out: &mut ItemList) {
 /// The muscle colour legend for `range` (SI unit of the source), in the display unit.
 pub(super) fn legend(options: &SceneOptions, range: ColourRange) -> Legend {
     let factor = options.colour_by.display_factor();
+    let mut keys = Vec::new();
+    let opaque = |c: Rgba| [c[0], c[1], c[2], 1.0];
+    if options.contact_force {
+        keys.push(("GH contact force".to_string(), CONTACT));
+        keys.push(("stability cone".to_string(), opaque(CONE)));
+    }
+    if options.load_and_target {
+        keys.push(("hand load, line of action".to_string(), LOAD));
+        keys.push(("target".to_string(), opaque(TARGET)));
+    }
+    if options.joint_centres {
+        keys.push(("joint centres".to_string(), JOINT));
+    }
+    if options.wrap_surfaces {
+        keys.push(("wrapping surfaces".to_string(), opaque(WRAP)));
+    }
     Legend {
         title: options.colour_by.title().to_string(),
         colormap: options.colormap,
         lo: range.lo * factor,
         hi: range.hi * factor,
+        keys,
     }
 }
 

@@ -144,6 +144,15 @@ pub fn draw_legend(img: &mut RgbaImage, legend: &Legend) {
         fill(img, x + bar_w, yy, 3 * s, s, ink);
         draw_text(img, x + bar_w + 5 * s, yy - 3 * s, &fmt(v), scale, ink);
     }
+    // The glyph key under the bar, right-aligned: a colour swatch and its meaning.
+    let mut ky = y + bar_h + 16 * s;
+    for (text, colour) in &legend.keys {
+        let tw = i64::from(text_width(text, scale));
+        let tx = (i64::from(img.width) - margin - tw).max(0);
+        fill(img, tx - 10 * s, ky, 7 * s, 7 * s, to_u8(*colour));
+        draw_text(img, tx, ky, text, scale, ink);
+        ky += 11 * s;
+    }
 }
 
 /// Draw the legend, the frame's time, any warnings and (when the scene has them) the labels.
@@ -196,6 +205,7 @@ mod tests {
             colormap: Colormap::Viridis,
             lo: 0.0,
             hi: 50.0,
+            keys: vec![("GH contact force".into(), [0.85, 0.22, 0.12, 1.0])],
         };
         draw_legend(&mut img, &legend);
         // The bar holds both ends of the map.

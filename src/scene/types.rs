@@ -110,6 +110,8 @@ pub struct Legend {
     pub lo: f64,
     /// High end (display unit).
     pub hi: f64,
+    /// What each glyph shown means: (text, its sRGB colour), e.g. the GH contact force.
+    pub keys: Vec<(String, Rgba)>,
 }
 
 /// What to show and how.
