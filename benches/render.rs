@@ -23,7 +23,7 @@ fn bench(c: &mut Criterion) {
     );
     let mut p = Pipeline::new(trial).expect("trial");
     let e = p.evaluate().expect("evaluate");
-    let bones = BoneMeshes::procedural(p.model());
+    let bones = BoneMeshes::of_style(p.model(), shoulderlab::scene::BoneStyle::Anatomical).0;
     let src = SceneSource {
         model: p.model(),
         evaluation: &e,

@@ -10,7 +10,7 @@ mod snapshot;
 
 use shoulderlab::pipeline::{Evaluation, Pipeline};
 use shoulderlab::render::Offscreen;
-use shoulderlab::scene::{self, BoneMeshes, SceneOptions, View};
+use shoulderlab::scene::{self, BoneMeshes, BoneStyle, SceneOptions, View};
 
 const W: u32 = 320;
 const H: u32 = 240;
@@ -25,7 +25,18 @@ fn hold_image(
     e: &Evaluation,
     options: SceneOptions,
 ) -> shoulderlab::scene::image::RgbaImage {
-    let bones = BoneMeshes::procedural(p.model());
+    hold_image_with(gpu, p, e, options, BoneStyle::Anatomical)
+}
+
+fn hold_image_with(
+    gpu: &mut Offscreen,
+    p: &Pipeline,
+    e: &Evaluation,
+    options: SceneOptions,
+    style: BoneStyle,
+) -> shoulderlab::scene::image::RgbaImage {
+    let (bones, err) = BoneMeshes::of_style(p.model(), style);
+    assert!(err.is_none(), "{err:?}");
     let src = scenes::source(p, e, &bones);
     let options = SceneOptions {
         aspect: W as f32 / H as f32,
@@ -61,6 +72,15 @@ fn golden_images() {
         },
     );
     snapshot::assert_snapshot("forward_reach_hold_wraps", &img);
+    // The procedural fallback bones.
+    let img = hold_image_with(
+        &mut gpu,
+        &p,
+        &e,
+        view(View::Oblique),
+        BoneStyle::Procedural,
+    );
+    snapshot::assert_snapshot("forward_reach_hold_procedural", &img);
 
     let (p, e) = scenes::reach("male-mean", 120.0, 35.0, 85.0, 25.0);
     snapshot::assert_snapshot(

@@ -144,9 +144,11 @@ pub fn draw_legend(img: &mut RgbaImage, legend: &Legend) {
         fill(img, x + bar_w, yy, 3 * s, s, ink);
         draw_text(img, x + bar_w + 5 * s, yy - 3 * s, &fmt(v), scale, ink);
     }
-    // The glyph key under the bar, right-aligned: a colour swatch and its meaning.
+    // The glyph key under the bar, right-aligned: a colour swatch and its meaning (not on
+    // small images, where it would cover the arm).
     let mut ky = y + bar_h + 16 * s;
-    for (text, colour) in &legend.keys {
+    let keys: &[(String, crate::scene::Rgba)] = if img.height >= 480 { &legend.keys } else { &[] };
+    for (text, colour) in keys {
         let tw = i64::from(text_width(text, scale));
         let tx = (i64::from(img.width) - margin - tw).max(0);
         fill(img, tx - 10 * s, ky, 7 * s, 7 * s, to_u8(*colour));
