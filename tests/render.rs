@@ -73,13 +73,7 @@ fn golden_images() {
     );
     snapshot::assert_snapshot("forward_reach_hold_wraps", &img);
     // The procedural fallback bones.
-    let img = hold_image_with(
-        &mut gpu,
-        &p,
-        &e,
-        view(View::Oblique),
-        BoneStyle::Procedural,
-    );
+    let img = hold_image_with(&mut gpu, &p, &e, view(View::Oblique), BoneStyle::Procedural);
     snapshot::assert_snapshot("forward_reach_hold_procedural", &img);
 
     let (p, e) = scenes::reach("male-mean", 120.0, 35.0, 85.0, 25.0);

@@ -40,6 +40,7 @@ fn a_hold_frame_has_every_item_once_and_colours_follow_the_map() {
         ItemKind::ContactForce,
         ItemKind::StabilityCone,
         ItemKind::HandLoad,
+        ItemKind::LoadLine,
         ItemKind::Target,
         ItemKind::Floor,
     ] {

@@ -149,8 +149,13 @@ impl ShoulderApp {
         // The glyph key under the bar.
         for (k, (text, c)) in l.keys.iter().enumerate() {
             let at = bar.right_bottom() + egui::vec2(0.0, 22.0 + 14.0 * k as f32);
-            let swatch = egui::Rect::from_min_size(at + egui::vec2(-8.0, -9.0), egui::vec2(8.0, 8.0));
-            let col = Color32::from_rgb((c[0] * 255.0) as u8, (c[1] * 255.0) as u8, (c[2] * 255.0) as u8);
+            let swatch =
+                egui::Rect::from_min_size(at + egui::vec2(-8.0, -9.0), egui::vec2(8.0, 8.0));
+            let col = Color32::from_rgb(
+                (c[0] * 255.0) as u8,
+                (c[1] * 255.0) as u8,
+                (c[2] * 255.0) as u8,
+            );
             painter.rect_filled(swatch, 1.0, col);
             painter.text(
                 at + egui::vec2(-12.0, 0.0),

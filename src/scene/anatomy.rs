@@ -37,12 +37,12 @@ impl BoneStyle {
     }
 }
 
+/// Meshes by bone, each in its bone's frame [m].
+pub type BoneMeshList = Vec<(Bone, Mesh)>;
+
 /// The anatomical meshes of `model`'s subject: (per bone, context parts), each in its bone's
 /// frame [m].
-pub fn anatomical_meshes(
-    model: &Model,
-    asset: &BoneMeshAsset,
-) -> (Vec<(Bone, Mesh)>, Vec<(Bone, Mesh)>) {
+pub fn anatomical_meshes(model: &Model, asset: &BoneMeshAsset) -> (BoneMeshList, BoneMeshList) {
     let scale = Mat4::from_scale(V3::splat(model.scale as f32));
     let mut bones = Vec::new();
     for bone in Bone::ALL {

@@ -158,7 +158,12 @@ pub(super) fn muscles(
             let text = if highlighted && (!needs_solution || solved) {
                 let nmfp = muscle_value(src, ColourSource::NormalisedForce, f, i);
                 let force = muscle_value(src, ColourSource::Force, f, i);
-                format!("{} {}: {force:.0} N, {:.1} %", el.number, el.name, nmfp * 100.0)
+                format!(
+                    "{} {}: {force:.0} N, {:.1} %",
+                    el.number,
+                    el.name,
+                    nmfp * 100.0
+                )
             } else {
                 el.name.clone()
             };
@@ -322,7 +327,7 @@ pub(super) fn hand_load(src: &SceneSource, geo: &GeometryFrame, out: &mut ItemLi
         }
         out.items.push(Item {
             id: ItemId(out.next_id),
-            kind: ItemKind::HandLoad,
+            kind: ItemKind::LoadLine,
             name: "hand load line of action".into(),
             shape: Shape::Lines(lines),
             world_from_local: Mat4::IDENTITY,

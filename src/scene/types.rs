@@ -37,6 +37,8 @@ pub enum ItemKind {
     StabilityCone,
     /// The hand load arrow.
     HandLoad,
+    /// The hand load's line of action (dashed).
+    LoadLine,
     /// The reach target.
     Target,
     /// The floor grid.
