@@ -50,6 +50,26 @@ fn bench(c: &mut Criterion) {
             gpu.render(&s, 1280, 720).expect("render")
         })
     });
+    // The procedural fallback bones, and 4× MSAA (the app's setting), for comparison.
+    let procedural = BoneMeshes::procedural(p.model());
+    let src_p = SceneSource {
+        bones: &procedural,
+        ..src
+    };
+    g.bench_function("offscreen_1280x720_with_readback_procedural", |b| {
+        b.iter(|| {
+            let s = scene::build(&src_p, 87, &options).expect("scene");
+            gpu.render(&s, 1280, 720).expect("render")
+        })
+    });
+    if let Ok(mut msaa) = Offscreen::with_msaa(4) {
+        g.bench_function("offscreen_1280x720_with_readback_msaa4", |b| {
+            b.iter(|| {
+                let s = scene::build(&src, 87, &options).expect("scene");
+                msaa.render(&s, 1280, 720).expect("render")
+            })
+        });
+    }
     g.finish();
 }
 
