@@ -1,5 +1,6 @@
 //! The 3D view panel: orbit and zoom, picking (hover a muscle for its force, click to select),
-//! the scene drawn through [`super::viewport::Viewport`], the colour legend and warnings.
+//! the scene drawn through [`super::viewport::Viewport`], the colour legend, warnings and the
+//! scene's labels (the highlighted muscle's name and force).
 //!
 //! In: the scene at the cursor and the pointer. Out: camera, hover and selection; the view.
 
@@ -154,6 +155,25 @@ impl ShoulderApp {
             font.clone(),
             Color32::DARK_GRAY,
         );
+        // The glyph key under the bar.
+        for (k, (text, c)) in l.keys.iter().enumerate() {
+            let at = bar.right_bottom() + egui::vec2(0.0, 22.0 + 14.0 * k as f32);
+            let swatch =
+                egui::Rect::from_min_size(at + egui::vec2(-8.0, -9.0), egui::vec2(8.0, 8.0));
+            let col = Color32::from_rgb(
+                (c[0] * 255.0) as u8,
+                (c[1] * 255.0) as u8,
+                (c[2] * 255.0) as u8,
+            );
+            painter.rect_filled(swatch, 1.0, col);
+            painter.text(
+                at + egui::vec2(-12.0, 0.0),
+                egui::Align2::RIGHT_BOTTOM,
+                text,
+                font.clone(),
+                Color32::DARK_GRAY,
+            );
+        }
         for (k, w) in scene.warnings.iter().enumerate() {
             painter.text(
                 rect.left_top() + egui::vec2(6.0, 6.0 + 14.0 * k as f32),
@@ -162,6 +182,24 @@ impl ShoulderApp {
                 font.clone(),
                 Color32::from_rgb(190, 30, 30),
             );
+        }
+        // Labels (the highlighted muscle's name and force), on a pale plate for legibility.
+        for label in &scene.labels {
+            let (x, y, visible) =
+                scene
+                    .camera
+                    .project(glam::Vec3::from(label.anchor), rect.width(), rect.height());
+            if visible {
+                let at = rect.min + egui::vec2(x + 6.0, y - 6.0);
+                let galley = painter.layout_no_wrap(
+                    label.text.clone(),
+                    egui::FontId::proportional(13.0),
+                    Color32::from_rgb(30, 30, 36),
+                );
+                let plate = egui::Rect::from_min_size(at, galley.size()).expand(3.0);
+                painter.rect_filled(plate, 3.0, Color32::from_white_alpha(215));
+                painter.galley(at, galley, Color32::from_rgb(30, 30, 36));
+            }
         }
         self.last_scene = Some(scene);
     }

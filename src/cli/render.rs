@@ -11,7 +11,7 @@ use shoulderlab::motion::reach::Phase;
 use shoulderlab::pipeline::Evaluation;
 use shoulderlab::render::Offscreen;
 use shoulderlab::scene::{
-    self, meshio, BoneMeshes, Colormap, ColourSource, SceneOptions, SceneSource, View,
+    self, meshio, BoneMeshes, BoneStyle, Colormap, ColourSource, SceneOptions, SceneSource, View,
 };
 
 use super::args::TrialArgs;
@@ -37,7 +37,7 @@ pub struct RenderArgs {
     /// Also encode the sequence as a video (needs ffmpeg on the PATH).
     #[arg(long)]
     pub video: Option<PathBuf>,
-    /// View: front, side, top, oblique.
+    /// View: front, back, side, top, oblique.
     #[arg(long, default_value = "oblique")]
     pub view: String,
     /// Image size WIDTHxHEIGHT [px].
@@ -61,6 +61,10 @@ pub struct RenderArgs {
     /// 4× multisampling (smoother edges; snapshots use none).
     #[arg(long)]
     pub msaa: bool,
+    /// Bone meshes: anatomical (derived from the DAS4 meshes; skull and jaw muted) or
+    /// procedural (shapes built from the model's landmarks).
+    #[arg(long, value_enum, default_value = "anatomical")]
+    pub bones: BonesArg,
     /// Replace a bone's mesh with a file: BONE=FILE (.vtp, .stl, .obj, in the bone's frame),
     /// e.g. humerus=rhumerus.vtp. Repeat for more bones.
     #[arg(long)]
@@ -68,6 +72,24 @@ pub struct RenderArgs {
     /// Metres per unit of the --bone-mesh files (0.001 for millimetres).
     #[arg(long, default_value_t = 1.0)]
     pub mesh_units: f32,
+}
+
+/// `--bones`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BonesArg {
+    /// The meshes derived from the DAS4 bone meshes.
+    Anatomical,
+    /// The procedural shapes.
+    Procedural,
+}
+
+impl From<BonesArg> for BoneStyle {
+    fn from(b: BonesArg) -> Self {
+        match b {
+            BonesArg::Anatomical => BoneStyle::Anatomical,
+            BonesArg::Procedural => BoneStyle::Procedural,
+        }
+    }
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32)> {
@@ -117,7 +139,7 @@ fn bone_by_name(s: &str) -> Option<Bone> {
 pub fn render(a: &RenderArgs) -> Result<()> {
     let (width, height) = parse_size(&a.size)?;
     let view = View::from_name(&a.view)
-        .with_context(|| format!("--view {:?}: use front, side, top or oblique", a.view))?;
+        .with_context(|| format!("--view {:?}: use front, back, side, top or oblique", a.view))?;
     let colour_by = ColourSource::from_name(&a.colour_by).with_context(|| {
         format!(
             "--colour-by {:?}: use nmfp, force, stress or length",
@@ -162,7 +184,12 @@ pub fn render(a: &RenderArgs) -> Result<()> {
     let mut pipeline = scenario.pipeline()?;
     let eval = pipeline.evaluate()?;
     let model = pipeline.model();
-    let mut bones = BoneMeshes::procedural(model);
+    let (mut bones, mesh_error) = BoneMeshes::of_style(model, a.bones.into());
+    if let Some(e) = mesh_error {
+        eprintln!(
+            "warning: the anatomical bone meshes cannot be read ({e}); drawing the procedural ones"
+        );
+    }
     for spec in &a.bone_mesh {
         let (name, file) = spec
             .split_once('=')
@@ -226,9 +253,13 @@ pub fn render(a: &RenderArgs) -> Result<()> {
     let bar = indicatif::ProgressBar::new(n as u64);
     // One image per sample, whatever the rendering speed: the camera is fitted to the whole
     // trial once, so it does not move between frames.
-    let (lo, hi) = scene::trial_bounds(&src);
+    let points = scene::trial_points(&src);
     let options = SceneOptions {
-        camera: Some(scene::OrbitCamera::fit(view, lo, hi, options.aspect)),
+        camera: Some(scene::OrbitCamera::fit_points(
+            view,
+            &points,
+            options.aspect,
+        )),
         ..options
     };
     for f in 0..n {

@@ -13,10 +13,11 @@ use glam::{Mat4, Vec3 as V3};
 
 use super::colormap::{ColourRange, ColourSource, Rgba};
 use super::mesh::{self, Mesh};
+use super::muscle_tube::{muscle_radius, muscle_tube};
 use super::trial::muscle_value;
 use super::types::{
     mat4, v, Flags, Item, ItemId, ItemKind, Label, Legend, SceneOptions, SceneSource, Shape, BONE,
-    CONE, CONTACT, FLOOR, HIGHLIGHT, JOINT, LOAD, TARGET, UNSOLVED, WRAP,
+    CONE, CONTACT, CONTEXT_BONE, FLOOR, HIGHLIGHT, JOINT, LOAD, TARGET, UNSOLVED, WRAP,
 };
 use crate::equilibrium::glenoid_frame;
 use crate::model::asset::{Bone, WrapKind};
@@ -27,8 +28,10 @@ use crate::pipeline::FrameResult;
 pub(super) struct ItemList {
     /// Items in drawing order.
     pub items: Vec<Item>,
-    /// Muscle labels (when asked for).
+    /// Muscle labels (when asked for, and the highlighted muscle's).
     pub labels: Vec<Label>,
+    /// The highlighted muscle's outline, pushed after the other items ([`ItemList::finish`]).
+    halos: Vec<Item>,
     next_id: u32,
 }
 
@@ -37,7 +40,17 @@ impl ItemList {
         Self {
             items: Vec::new(),
             labels: Vec::new(),
+            halos: Vec::new(),
             next_id: 200,
+        }
+    }
+
+    /// Append the outlines with the next ids; the items are complete then.
+    pub fn finish(&mut self) {
+        for mut h in std::mem::take(&mut self.halos) {
+            h.id = ItemId(self.next_id);
+            self.next_id += 1;
+            self.items.push(h);
         }
     }
 
@@ -66,11 +79,6 @@ impl ItemList {
     }
 }
 
-/// Muscle tube radius [m] for an element of PCSA `pcsa_cm2` (thicker for bigger muscles).
-fn muscle_radius(pcsa_cm2: f64, scale: f64, width: f32) -> f32 {
-    ((0.0022 + 0.001 * pcsa_cm2.max(0.0).sqrt()) * scale) as f32 * width
-}
-
 /// The bones' meshes in their poses.
 pub(super) fn bones(src: &SceneSource, geo: &GeometryFrame, out: &mut ItemList) {
     for (k, bone) in Bone::ALL.iter().enumerate() {
@@ -91,6 +99,23 @@ pub(super) fn bones(src: &SceneSource, geo: &GeometryFrame, out: &mut ItemList) 
             });
         }
     }
+    for (bone, mesh) in src.bones.context() {
+        out.items.push(Item {
+            id: ItemId(out.next_id),
+            kind: ItemKind::Bone(*bone),
+            name: "context".into(),
+            shape: Shape::Mesh(mesh.clone()),
+            world_from_local: mat4(geo.poses.get(*bone)),
+            colour: CONTEXT_BONE,
+            flags: Flags {
+                lit: true,
+                translucent: true,
+                ..Flags::default()
+            },
+            value: None,
+        });
+        out.next_id += 1;
+    }
 }
 
 /// Each muscle element's wrapped path (docs/model.md §4.4–4.5) as a tube coloured by
@@ -109,7 +134,6 @@ pub(super) fn muscles(
         let Some(path) = geo.paths.get(i) else {
             continue;
         };
-        let pts: Vec<V3> = path.points.iter().map(|p| v(p.p)).collect();
         let radius = muscle_radius(el.pcsa_cm2, m.scale, options.muscle_width);
         let value = muscle_value(src, options.colour_by, f, i);
         let needs_solution = options.colour_by != ColourSource::Length;
@@ -126,16 +150,47 @@ pub(super) fn muscles(
             colour = *c;
         }
         let highlighted = options.highlight == Some(el.number);
-        let mesh = mesh::tube(&pts, if highlighted { radius * 1.6 } else { radius }, 8);
+        let mesh = muscle_tube(m, geo, path, radius);
         let id = ItemId(100 + el.number as u32);
-        if options.labels {
-            if let Some(mid) = pts.get(pts.len() / 2) {
-                out.labels.push(Label {
-                    text: el.name.clone(),
-                    anchor: mid.to_array(),
-                    item: id,
-                });
-            }
+        let mid = path.points.get(path.points.len() / 2).map(|p| v(p.p));
+        if let (Some(mid), true) = (mid, options.labels || highlighted) {
+            // The highlighted muscle's label gives its force too.
+            let text = if highlighted && (!needs_solution || solved) {
+                let nmfp = muscle_value(src, ColourSource::NormalisedForce, f, i);
+                let force = muscle_value(src, ColourSource::Force, f, i);
+                format!(
+                    "{} {}: {force:.0} N, {:.1} %",
+                    el.number,
+                    el.name,
+                    nmfp * 100.0
+                )
+            } else {
+                el.name.clone()
+            };
+            out.labels.push(Label {
+                text,
+                anchor: mid.to_array(),
+                item: id,
+            });
+        }
+        if highlighted {
+            // Outline: a translucent shell round the tube, whose grazing edges the translucent
+            // shader makes opaque; the tube keeps its value colour.
+            out.halos.push(Item {
+                id: ItemId(0),
+                kind: ItemKind::Muscle(el.number),
+                name: format!("{} outline", el.name),
+                shape: Shape::Mesh(Arc::new(muscle_tube(m, geo, path, radius * 1.7))),
+                world_from_local: Mat4::IDENTITY,
+                colour: [HIGHLIGHT[0], HIGHLIGHT[1], HIGHLIGHT[2], 0.35],
+                flags: Flags {
+                    translucent: true,
+                    lit: true,
+                    highlighted: true,
+                    ..Flags::default()
+                },
+                value: None,
+            });
         }
         out.items.push(Item {
             id,
@@ -143,7 +198,7 @@ pub(super) fn muscles(
             name: el.name.clone(),
             shape: Shape::Mesh(Arc::new(mesh)),
             world_from_local: Mat4::IDENTITY,
-            colour: if highlighted { HIGHLIGHT } else { colour },
+            colour,
             flags: Flags {
                 lit: true,
                 pickable: true,
@@ -228,14 +283,18 @@ pub(super) fn contact_force(
     let magnitude = force.norm() as f32;
     if solved && magnitude > 1e-6 {
         // 1 kN ↦ 6 cm, at most the cone's depth × 1.4.
-        let l = (magnitude * 6e-5).min(len * 1.4).max(0.01);
+        let l = (magnitude * 6e-5).min(len * 1.4).max(0.03);
         let tip = apex + v(force / force.norm()) * l;
+        // Drawn through the bone (it starts inside the joint), so it stays legible with the
+        // anatomical meshes.
         out.push_mesh(
             ItemKind::ContactForce,
             &format!("GH contact force {magnitude:.0} N"),
-            mesh::arrow(apex, tip, 0.0025 * m.scale as f32, 10),
+            mesh::arrow(apex, tip, 0.0035 * m.scale as f32, 10),
             CONTACT,
-        );
+        )
+        .flags
+        .overlay = true;
     }
 }
 
@@ -256,6 +315,27 @@ pub(super) fn hand_load(src: &SceneSource, geo: &GeometryFrame, out: &mut ItemLi
             mesh::arrow(g, g - V3::Z * l, 0.003 * m.scale as f32, 10),
             LOAD,
         );
+        // Its line of action: dashed, 25 cm above and below the grip.
+        let reach = 0.25 * m.scale as f32;
+        let dash = 0.012 * m.scale as f32;
+        let mut lines = Vec::new();
+        let mut z = -reach;
+        while z < reach {
+            lines.push((g + V3::Z * z).to_array());
+            lines.push((g + V3::Z * (z + dash).min(reach)).to_array());
+            z += 2.0 * dash;
+        }
+        out.items.push(Item {
+            id: ItemId(out.next_id),
+            kind: ItemKind::LoadLine,
+            name: "hand load line of action".into(),
+            shape: Shape::Lines(lines),
+            world_from_local: Mat4::IDENTITY,
+            colour: LOAD,
+            flags: Flags::default(),
+            value: None,
+        });
+        out.next_id += 1;
     }
 }
 
@@ -271,8 +351,7 @@ pub(super) fn target(src: &SceneSource, out: &mut ItemList) {
     }
 }
 
-/// The floor grid: the seat plane (z = 0), 10 cm squares, unlit lines. It takes the next id
-/// without consuming it (it is the last item).
+/// The floor grid: the seat plane (z = 0), 10 cm squares, unlit lines, with the next id.
 pub(super) fn floor(out: &mut ItemList) {
     let mut lines = Vec::new();
     let (lo, hi) = (-0.3f32, 0.7f32);
@@ -294,16 +373,34 @@ pub(super) fn floor(out: &mut ItemList) {
         flags: Flags::default(),
         value: None,
     });
+    out.next_id += 1;
 }
 
 /// The muscle colour legend for `range` (SI unit of the source), in the display unit.
 pub(super) fn legend(options: &SceneOptions, range: ColourRange) -> Legend {
     let factor = options.colour_by.display_factor();
+    let mut keys = Vec::new();
+    let opaque = |c: Rgba| [c[0], c[1], c[2], 1.0];
+    if options.contact_force {
+        keys.push(("GH contact force".to_string(), CONTACT));
+        keys.push(("stability cone".to_string(), opaque(CONE)));
+    }
+    if options.load_and_target {
+        keys.push(("hand load, line of action".to_string(), LOAD));
+        keys.push(("target".to_string(), opaque(TARGET)));
+    }
+    if options.joint_centres {
+        keys.push(("joint centres".to_string(), JOINT));
+    }
+    if options.wrap_surfaces {
+        keys.push(("wrapping surfaces".to_string(), opaque(WRAP)));
+    }
     Legend {
         title: options.colour_by.title().to_string(),
         colormap: options.colormap,
         lo: range.lo * factor,
         hi: range.hi * factor,
+        keys,
     }
 }
 

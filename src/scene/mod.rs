@@ -6,8 +6,10 @@
 //! In: the scaled [`Model`], the trial's [`Evaluation`], the stability multiplier ϑ used, a
 //! frame (or a time) and [`SceneOptions`]. Out: [`Scene`].
 //!
-//! - Bones: procedural meshes from the model's own landmarks ([`bones`]), or user meshes.
-//! - Muscles: each element's wrapped path (docs/model.md §4.4–4.5) as a tube, coloured by
+//! - Bones: the anatomical meshes derived from the DAS4 meshes ([`anatomy`]; skull and jaw
+//!   muted), the procedural meshes from the model's own landmarks ([`bones`]), or user meshes.
+//! - Muscles: each element's wrapped path (docs/model.md §4.4–4.5) as a fusiform tube whose
+//!   radius follows its PCSA ([`muscle_tube`]; the highlighted one outlined and labelled), coloured by
 //!   [`ColourSource`] through a [`Colormap`] (nMFP, dissertation eq 4.2, by default).
 //! - Wrapping surfaces (translucent), joint centres (drawn through bone), the GH contact force as
 //!   an arrow inside the stability cone (the octagonal pyramid spanned by the eight directions
@@ -17,6 +19,7 @@
 //! what the trial gives (frame at a time, muscle values, colour ranges, bounds) in `trial.rs`;
 //! bounds and picking of a built scene in `pick.rs`.
 
+pub mod anatomy;
 pub mod bones;
 pub mod camera;
 pub mod colormap;
@@ -24,15 +27,17 @@ pub mod image;
 mod items;
 pub mod mesh;
 pub mod meshio;
+pub mod muscle_tube;
 pub mod overlay;
 mod pick;
 mod trial;
 mod types;
 
+pub use anatomy::BoneStyle;
 pub use camera::{OrbitCamera, View};
 pub use colormap::{Colormap, ColourRange, ColourSource, Rgba};
 pub use mesh::Mesh;
-pub use trial::{default_range, frame_at_time, muscle_value, trial_bounds};
+pub use trial::{default_range, frame_at_time, muscle_value, trial_bounds, trial_points};
 
 pub use types::{
     BoneMeshes, Flags, Item, ItemId, ItemKind, Label, Legend, Scene, SceneError, SceneOptions,
@@ -96,10 +101,10 @@ pub fn build(src: &SceneSource, f: usize, options: &SceneOptions) -> Result<Scen
     if options.floor {
         items::floor(&mut out);
     }
+    out.finish();
 
     let camera = options.camera.unwrap_or_else(|| {
-        let (lo, hi) = trial_bounds(src);
-        OrbitCamera::fit(options.view, lo, hi, options.aspect)
+        OrbitCamera::fit_points(options.view, &trial_points(src), options.aspect)
     });
     Ok(Scene {
         items: out.items,
