@@ -50,21 +50,27 @@ enum Command {
     DeriveAsset(cli::derive_asset::DeriveAssetArgs),
 }
 
+/// The exit statuses are documented in `cli/mod.rs` (and the README): 0 done, 1 finished with
+/// frames not solved, 2 error, 141 standard output closed.
 fn main() -> ExitCode {
     match run() {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(status) => ExitCode::from(status.code()),
+        Err(e) if cli::is_broken_pipe(&e) => ExitCode::from(cli::EXIT_BROKEN_PIPE),
         Err(e) => {
             eprintln!("error: {e:#}");
-            ExitCode::from(2)
+            ExitCode::from(cli::EXIT_ERROR)
         }
     }
 }
 
-fn run() -> Result<()> {
+fn run() -> Result<cli::Status> {
     let cli = Cli::parse();
     match cli.command {
         #[cfg(feature = "gui")]
-        None => Ok(shoulderlab::app::run_native()?),
+        None => {
+            shoulderlab::app::run_native()?;
+            Ok(cli::Status::Done)
+        }
         #[cfg(not(feature = "gui"))]
         None => {
             eprintln!(

@@ -14,6 +14,39 @@ pub type Vec3 = Vector3<f64>;
 /// A 3 × 3 rotation matrix (columns are the child frame's axes in the parent frame).
 pub type Rot = Matrix3<f64>;
 
+/// `v` for a person: three decimals within 0.001 ≤ |v| < 10 000 (and for 0), otherwise three
+/// significant digits in engineering notation (`12.3e6`, `100e306`, `1.50e-6`); `-0.000` is
+/// shown as `0.000`; NaN and ±inf as `not a number` / `infinite`.
+pub fn eng(v: f64) -> String {
+    if v.is_nan() {
+        return "not a number".to_string();
+    }
+    if v.is_infinite() {
+        return if v > 0.0 { "infinite" } else { "−infinite" }.to_string();
+    }
+    let a = v.abs();
+    if a == 0.0 || (1e-3..1e4).contains(&a) {
+        let text = format!("{v:.3}");
+        return if text
+            .trim_start_matches('-')
+            .chars()
+            .all(|c| c == '0' || c == '.')
+        {
+            "0.000".to_string()
+        } else {
+            text
+        };
+    }
+    // Three significant digits in scientific form, then the exponent moved to a multiple of 3.
+    let sci = format!("{v:.2e}");
+    let (m, e) = sci.split_once('e').unwrap_or((sci.as_str(), "0"));
+    let (m, e): (f64, i32) = (m.parse().unwrap_or(v), e.parse().unwrap_or(0));
+    let shift = e.rem_euclid(3);
+    let mantissa = m * 10f64.powi(shift);
+    let digits = (2 - shift) as usize;
+    format!("{mantissa:.digits$}e{}", e - shift)
+}
+
 /// Degrees to radians.
 pub fn deg(d: f64) -> f64 {
     d.to_radians()

@@ -7,8 +7,10 @@ use anyhow::{bail, Context, Result};
 use clap::Args;
 
 use shoulderlab::motion::reach::Target;
+use shoulderlab::pipeline::{MotionSource, Pipeline};
 use shoulderlab::scenario::{
-    parse_alpha_c, parse_objective, parse_solver, subject_preset, Load, MotionOptions, Scenario,
+    implausible_rate, implausible_settings, parse_alpha_c, parse_objective, parse_solver,
+    subject_preset, Load, MotionOptions, Scenario,
 };
 use shoulderlab::solve::SolverKind;
 
@@ -84,6 +86,11 @@ pub struct TrialArgs {
     pub motion: MotionArgs,
     #[command(flatten)]
     pub edits: ModelEditArgs,
+    /// Let implausible values through (a hand load over 50 kg or 300 % of strength, a target
+    /// closer than 30 % of reach, a motion file's sample rate outside 10–2000 Hz) instead of
+    /// refusing them.
+    #[arg(long)]
+    pub allow_implausible: bool,
 }
 
 impl ModelEditArgs {
@@ -129,6 +136,44 @@ impl TrialArgs {
         }
         self.edits.apply(&mut s)?;
         s.validate()?;
+        check_plausible(
+            s.load,
+            target.map(|t| t.distance_pct),
+            self.allow_implausible,
+        )?;
         Ok(s)
     }
+}
+
+/// Refuse an implausible load or target distance unless `allow` (`--allow-implausible`).
+pub fn check_plausible(load: Load, distance_pct: Option<f64>, allow: bool) -> Result<()> {
+    let found = implausible_settings(load, distance_pct);
+    if !allow && !found.is_empty() {
+        bail!(
+            "{}; pass --allow-implausible to use it anyway",
+            found.join("; ")
+        );
+    }
+    Ok(())
+}
+
+/// Refuse a motion file whose sample rate is implausible unless `allow`.
+pub fn check_rate(p: &mut Pipeline, allow: bool) -> Result<()> {
+    if allow || !matches!(p.trial().source, MotionSource::File { .. }) {
+        return Ok(());
+    }
+    let rate = p.motion()?.sample_rate_hz;
+    if let Some(why) = implausible_rate(rate) {
+        bail!("{why}; pass --allow-implausible to use it anyway");
+    }
+    Ok(())
+}
+
+/// The files a scenario reads (its motion file and landmark map), which no output may replace.
+pub fn inputs(s: &Scenario) -> Vec<&std::path::Path> {
+    s.file
+        .iter()
+        .chain(s.motion_options.landmarks.iter())
+        .map(PathBuf::as_path)
+        .collect()
 }

@@ -22,15 +22,16 @@ pub struct DeriveAssetArgs {
     pub force: bool,
 }
 
-pub fn derive(a: &DeriveAssetArgs) -> Result<()> {
+pub fn derive(a: &DeriveAssetArgs) -> Result<super::Status> {
     let dir = match a.reference.clone().or_else(default_reference_dir) {
         Some(d) => d,
         None => bail!("no reference data: pass --reference DIR (the shared/reference folder)"),
     };
+    let writer = Writer::new(a.force);
+    writer.check(&a.out)?;
     let asset = derive_asset(&dir)?;
     asset.validate("derived asset")?;
-    let writer = Writer::new(a.force);
     writer.write(&a.out, asset.to_toml_string().as_bytes())?;
     eprintln!("wrote {} from {}", a.out.display(), dir.display());
-    Ok(())
+    Ok(super::Status::Done)
 }

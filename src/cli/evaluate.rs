@@ -21,7 +21,7 @@ pub struct EvaluateArgs {
     pub trials: PathBuf,
 }
 
-pub fn evaluate(a: &EvaluateArgs) -> Result<()> {
+pub fn evaluate(a: &EvaluateArgs) -> Result<super::Status> {
     let mut model_trials = Vec::new();
     for row in read_trials_csv(&a.trials)? {
         let scenario = Scenario {
@@ -51,6 +51,7 @@ pub fn evaluate(a: &EvaluateArgs) -> Result<()> {
                 .collect(),
         });
     }
-    print!("{}", evaluate_emg_file(&a.emg, &model_trials)?);
-    Ok(())
+    let report = evaluate_emg_file(&a.emg, &model_trials)?.to_string();
+    super::say!(super::Console::stdout(), "{}", report.trim_end())?;
+    Ok(super::Status::Done)
 }

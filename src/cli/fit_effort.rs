@@ -12,8 +12,9 @@ pub struct FitEffortArgs {
     pub ratings: PathBuf,
 }
 
-pub fn fit_effort(a: &FitEffortArgs) -> Result<()> {
+pub fn fit_effort(a: &FitEffortArgs) -> Result<super::Status> {
     let table = shoulderlab::effort::read_ratings_csv(&a.ratings)?;
-    print!("{}", shoulderlab::effort::fit_effort(&table));
-    Ok(())
+    let report = shoulderlab::effort::fit_effort(&table).to_string();
+    super::say!(super::Console::stdout(), "{}", report.trim_end())?;
+    Ok(super::Status::Done)
 }

@@ -8,6 +8,7 @@ use anyhow::Result;
 use clap::Args;
 
 use shoulderlab::export::pose::PoseReport;
+use shoulderlab::export::write::is_stdout;
 use shoulderlab::export::Writer;
 use shoulderlab::model::asset::ModelAsset;
 use shoulderlab::model::geometry::{Model, Posture};
@@ -46,12 +47,20 @@ pub struct PoseArgs {
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
-    /// Also write an orthographic front/side/top SVG drawing to this file.
+    /// Also write an orthographic front/side/top SVG drawing to this file (`-`: standard
+    /// output, the table or JSON then on standard error).
     #[arg(long)]
     pub svg: Option<PathBuf>,
+    /// Overwrite an existing SVG file.
+    #[arg(long)]
+    pub force: bool,
 }
 
-pub fn pose(a: &PoseArgs) -> Result<()> {
+pub fn pose(a: &PoseArgs) -> Result<super::Status> {
+    let writer = Writer::new(a.force).protect_all(a.asset.as_deref());
+    if let Some(path) = &a.svg {
+        writer.check(path)?;
+    }
     let asset = match &a.asset {
         Some(p) => ModelAsset::from_file(p)?,
         None => ModelAsset::default_asset()?,
@@ -71,27 +80,31 @@ pub fn pose(a: &PoseArgs) -> Result<()> {
     model.rhythm = Box::new(DickersonRhythm { alpha_c });
     let frame = model.frame(&posture);
     let report = PoseReport::new(&model, &frame);
-    let mut stdout = std::io::stdout().lock();
-    if a.json {
-        serde_json::to_writer_pretty(&mut stdout, &report)?;
-        writeln!(stdout)?;
-    } else {
-        write!(stdout, "{}", report.to_text())?;
-    }
     if let Some(path) = &a.svg {
         let title = format!(
             "ShoulderLab — {} — plane {}°, elevation {}°, rotation {}°, elbow {}°",
             subject.name, a.plane, a.elevation, a.rotation, a.elbow
         );
-        let mut writer = Writer::new(true);
-        if let Some(asset) = &a.asset {
-            writer = writer.protect(asset);
-        }
         writer.write(
             path,
             shoulderlab::export::svg::draw(&model, &frame, &title).as_bytes(),
         )?;
-        eprintln!("wrote {}", path.display());
+        if !is_stdout(path) {
+            eprintln!("wrote {}", path.display());
+        }
     }
-    Ok(())
+    // The report after the file; on standard error when the SVG took standard output.
+    let text = if a.json {
+        serde_json::to_string_pretty(&report)? + "\n"
+    } else {
+        report.to_text()
+    };
+    if a.svg.as_deref().is_some_and(is_stdout) {
+        std::io::stderr().lock().write_all(text.as_bytes())?;
+    } else {
+        let mut out = std::io::stdout().lock();
+        out.write_all(text.as_bytes())?;
+        out.flush()?;
+    }
+    Ok(super::Status::Done)
 }

@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use anyhow::{Context, Result};
 use clap::Args;
 
+use shoulderlab::export::write::is_stdout;
 use shoulderlab::export::Writer;
 use shoulderlab::motion::reach::Target;
 use shoulderlab::motion::trc::format_trc;
@@ -30,7 +31,8 @@ pub struct ReachArgs {
     /// Subject preset.
     #[arg(long, default_value = "male-mean")]
     pub subject: String,
-    /// Output TRC file (refuses to overwrite an existing file unless --force).
+    /// Output TRC file (refuses to overwrite an existing file unless --force; `-`: standard
+    /// output, the summary then on standard error).
     #[arg(long)]
     pub out: PathBuf,
     /// Overwrite an existing output file.
@@ -38,7 +40,7 @@ pub struct ReachArgs {
     pub force: bool,
 }
 
-pub fn reach(a: &ReachArgs) -> Result<()> {
+pub fn reach(a: &ReachArgs) -> Result<super::Status> {
     let scenario = Scenario {
         subject: subject_preset(&a.subject)?,
         target: Target {
@@ -68,7 +70,9 @@ pub fn reach(a: &ReachArgs) -> Result<()> {
     let rate = motion.sample_rate_hz;
     writer.write(&a.out, text.as_bytes())?;
     let p = reach.target_point;
-    println!(
+    let c = super::Console::new(is_stdout(&a.out));
+    super::say!(
+        c,
         "subject {}  target A {}° E {}° D {} %  d_max {:.3} m  target ({:+.3}, {:+.3}, {:+.3}) m  torso lean {:.1}°",
         scenario.subject.name,
         a.azimuth,
@@ -79,14 +83,15 @@ pub fn reach(a: &ReachArgs) -> Result<()> {
         p.y,
         p.z,
         reach.torso_lean.to_degrees()
-    );
+    )?;
     let load_text = match a.load {
         Load::Kg(kg) => format!("{kg} kg"),
         Load::PercentOfStrength(p) => format!("{p} % of strength"),
     };
-    println!(
+    super::say!(
+        c,
         "{frames} frames at {rate} Hz, hand load {load_text} (used by `torques` and `run`); wrote {}",
-        a.out.display()
-    );
-    Ok(())
+        if is_stdout(&a.out) { "standard output".to_string() } else { a.out.display().to_string() }
+    )?;
+    Ok(super::Status::Done)
 }

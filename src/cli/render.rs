@@ -28,9 +28,12 @@ pub struct RenderArgs {
     /// `all`: write every frame (one image per sample) into --out-dir.
     #[arg(long)]
     pub frames: Option<String>,
-    /// Output PNG (single image).
+    /// Output PNG (single image; `-`: standard output, the summary then on standard error).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Overwrite existing outputs (the PNG, the video, the frames of an earlier --out-dir).
+    #[arg(long)]
+    pub force: bool,
     /// Output directory for --frames all (frame_00001.png, …).
     #[arg(long)]
     pub out_dir: Option<PathBuf>,
@@ -114,7 +117,7 @@ fn bone_by_name(s: &str) -> Option<Bone> {
         .find(|b| format!("{b:?}").eq_ignore_ascii_case(s))
 }
 
-pub fn render(a: &RenderArgs) -> Result<()> {
+pub fn render(a: &RenderArgs) -> Result<super::Status> {
     let (width, height) = parse_size(&a.size)?;
     let view = View::from_name(&a.view)
         .with_context(|| format!("--view {:?}: use front, side, top or oblique", a.view))?;
@@ -150,16 +153,22 @@ pub fn render(a: &RenderArgs) -> Result<()> {
         }
     }
     let scenario = a.trial.scenario()?;
-    let mut writer = Writer::new(true);
-    if let Some(input) = &scenario.file {
-        writer = writer.protect(input);
+    let mut writer = Writer::new(a.force).protect_all(super::args::inputs(&scenario));
+    for spec in &a.bone_mesh {
+        if let Some((_, file)) = spec.split_once('=') {
+            writer = writer.protect(Path::new(file));
+        }
     }
     for out in [&a.out, &a.video].into_iter().flatten() {
         writer.check(out)?;
     }
+    if let Some(dir) = &a.out_dir {
+        writer.check_folder(dir)?;
+    }
 
     let theta = scenario.theta;
     let mut pipeline = scenario.pipeline()?;
+    super::args::check_rate(&mut pipeline, a.trial.allow_implausible)?;
     let eval = pipeline.evaluate()?;
     let model = pipeline.model();
     let mut bones = BoneMeshes::procedural(model);
@@ -206,23 +215,28 @@ pub fn render(a: &RenderArgs) -> Result<()> {
         for w in &scene.warnings {
             eprintln!("warning: {w}");
         }
-        println!(
+        let c = super::Console::new(shoulderlab::export::write::is_stdout(out));
+        super::say!(
+            c,
             "wrote {} ({width}×{height}, frame {} at {:.2} s, {} view, {})",
             out.display(),
             scene.frame + 1,
             scene.time_s,
             view.name(),
             offscreen.gpu.describe()
-        );
-        return Ok(());
+        )?;
+        return Ok(super::Status::unsolved(eval.summary.infeasible_frames));
     }
 
     let dir = match &a.out_dir {
         Some(d) => d.clone(),
         None => std::env::temp_dir().join(format!("shoulderlab-frames-{}", std::process::id())),
     };
-    std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
     let n = eval.times_s.len();
+    let names: Vec<String> = (0..n).map(|f| format!("frame_{:05}.png", f + 1)).collect();
+    writer.check_set(&dir, names.iter().map(String::as_str))?;
+    // The sequence is one set: every image to a temporary, then all renamed.
+    let mut set = writer.set(&dir)?;
     let bar = indicatif::ProgressBar::new(n as u64);
     // One image per sample, whatever the rendering speed: the camera is fitted to the whole
     // trial once, so it does not move between frames.
@@ -234,14 +248,13 @@ pub fn render(a: &RenderArgs) -> Result<()> {
     for f in 0..n {
         let scene = scene::build(&src, f, &options)?;
         let image = offscreen.render(&scene, width, height)?;
-        writer.write(
-            &dir.join(format!("frame_{:05}.png", f + 1)),
-            &image.to_png(),
-        )?;
+        set.add(&names[f], &image.to_png())?;
         bar.inc(1);
     }
+    set.commit()?;
     bar.finish_and_clear();
-    println!("wrote {n} frames (one per sample) to {}", dir.display());
+    let c = super::Console::stdout();
+    super::say!(c, "wrote {n} frames (one per sample) to {}", dir.display())?;
     if let Some(video) = &a.video {
         let rate = if n > 1 {
             (n - 1) as f64 / (eval.times_s[n - 1] - eval.times_s[0])
@@ -268,12 +281,12 @@ pub fn render(a: &RenderArgs) -> Result<()> {
                 dir.display()
             );
         }
-        println!("wrote {} ({rate:.2} frames/s)", video.display());
+        super::say!(c, "wrote {} ({rate:.2} frames/s)", video.display())?;
         if a.out_dir.is_none() {
             let _ = std::fs::remove_dir_all(&dir);
         }
     }
-    Ok(())
+    Ok(super::Status::unsolved(eval.summary.infeasible_frames))
 }
 
 fn which(program: &str) -> Option<PathBuf> {

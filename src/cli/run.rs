@@ -1,6 +1,6 @@
 //! `shoulderlab run`: muscle forces of one trial (a motion file or a synthesized reach), its
 //! summary printed, and with `--out DIR` the trial's files (per-frame CSV, summary JSON and
-//! CSV, OpenSim .sto; `shoulderlab::export`).
+//! CSV, OpenSim .sto; `shoulderlab::export`), written as a set before anything is printed.
 
 use std::path::{Path, PathBuf};
 
@@ -10,124 +10,183 @@ use clap::Args;
 use shoulderlab::export::{system_csv, trial_files, Writer};
 use shoulderlab::model::asset::ELEMENT_NAMES;
 use shoulderlab::pipeline::{Evaluation, Pipeline};
-use shoulderlab::scenario::Scenario;
+use shoulderlab::scenario::{explain_unsolved, Scenario};
 
 use super::args::TrialArgs;
+use super::{say, Console, Status};
 
 #[derive(Args, Clone)]
 pub struct RunArgs {
     #[command(flatten)]
     pub trial: TrialArgs,
-    /// Output directory (created; files in it are replaced atomically). Without it the summary
-    /// is printed and nothing is written.
+    /// Output directory (created). The files are written as a set: all to temporaries, then
+    /// renamed, so a failure leaves an older set as it was. Without it the summary is printed
+    /// and nothing is written.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Also write the equilibrium system A, b and the bounds of this frame (1-based) to
-    /// system_frameN.csv (unknown ordering in `shoulderlab::equilibrium`).
+    /// Replace the files of an earlier run in --out.
     #[arg(long)]
+    pub force: bool,
+    /// Also write the equilibrium system A, b and the bounds of this frame (1-based) to
+    /// system_frameN.csv in --out (unknown ordering in `shoulderlab::equilibrium`).
+    #[arg(long, requires = "out")]
     pub dump_system: Option<usize>,
 }
 
-pub fn run(a: &RunArgs) -> Result<()> {
-    run_scenario(&a.trial.scenario()?, a.out.as_deref(), a.dump_system)
+/// The files of a `run --out` set, for checking them before the run.
+const TRIAL_FILE_NAMES: [&str; 4] = ["frames.csv", "summary.json", "summary.csv", "forces.sto"];
+
+pub fn run(a: &RunArgs) -> Result<Status> {
+    let scenario = a.trial.scenario()?;
+    let out = match (&a.out, a.dump_system) {
+        (None, Some(_)) => bail!("--dump-system needs --out DIR (the file is written there)"),
+        (_, Some(0)) => bail!("--dump-system 0: frames are numbered from 1"),
+        (Some(dir), k) => {
+            let writer = Writer::new(a.force).protect_all(super::args::inputs(&scenario));
+            let dump = k.map(|k| format!("system_frame{k}.csv"));
+            writer.check_set(dir, TRIAL_FILE_NAMES.iter().copied().chain(dump.as_deref()))?;
+            Some((dir.as_path(), writer))
+        }
+        (None, None) => None,
+    };
+    run_scenario(&scenario, out, a.dump_system, a.trial.allow_implausible)
 }
 
-/// Evaluate `scenario`, write its files into `out` (if given) and print its summary.
+/// Evaluate `scenario`, write its files into `out` (if given, with its writer) and print its
+/// summary.
 pub fn run_scenario(
     scenario: &Scenario,
-    out: Option<&Path>,
+    out: Option<(&Path, Writer)>,
     dump_system: Option<usize>,
-) -> Result<()> {
+    allow_implausible: bool,
+) -> Result<Status> {
     let mut p = scenario.pipeline()?;
+    super::args::check_rate(&mut p, allow_implausible)?;
     let started = std::time::Instant::now();
     let eval = p.evaluate()?;
     let elapsed = started.elapsed();
+    let written = match out {
+        Some((dir, writer)) => Some(write_outputs(
+            scenario,
+            dir,
+            &writer,
+            dump_system,
+            &mut p,
+            &eval,
+        )?),
+        None => None,
+    };
+    let c = Console::stdout();
+    if let Some(lines) = written {
+        for l in lines {
+            say!(c, "{l}")?;
+        }
+    }
+    print_summary(&c, &p, &eval, elapsed.as_secs_f64())?;
+    Ok(Status::unsolved(eval.summary.infeasible_frames))
+}
+
+/// The printed summary: frames, effort (within its scale), torques, hold-window nMFP, and
+/// the unsolved frames with what to change (never a NaN).
+fn print_summary(c: &Console, p: &Pipeline, eval: &Evaluation, seconds: f64) -> Result<()> {
     let s = &eval.summary;
-    if let Some(out) = out {
-        write_outputs(scenario, out, dump_system, &mut p, &eval)?;
-    }
-    println!(
-        "{} frames solved in {:.2} s ({} not solved, max relative residual {:.1e}); load {:.3} kg",
-        eval.frames.len(),
-        elapsed.as_secs_f64(),
+    let n = eval.frames.len();
+    let solved = n - s.infeasible_frames;
+    let residual = if solved > 0 {
+        format!("max relative residual {:.1e}", s.max_residual)
+    } else {
+        "no residual".to_string()
+    };
+    say!(
+        c,
+        "{n} frames in {seconds:.2} s: {solved} solved, {} not solved ({residual}); load {}",
         s.infeasible_frames,
-        s.max_residual,
-        s.load_kg
-    );
+        shoulderlab::export::format::quantity(s.load_kg, "kg")
+    )?;
     if let (Some(e7), Some(e8)) = (s.effort_eq7, s.effort_eq8) {
-        println!("predicted effort (Borg CR-10): eq 7 {e7:.2}, eq 8 {e8:.2}");
+        say!(
+            c,
+            "predicted effort (Borg CR-10): eq 7 {}, eq 8 {}",
+            shoulderlab::export::format::effort(e7),
+            shoulderlab::export::format::effort(e8)
+        )?;
+        for (name, e) in [("7", e7), ("8", e8)] {
+            if !shoulderlab::effort::within_scale(e) {
+                eprintln!(
+                    "warning: effort by eq {name} is {e:.2}, outside the Borg CR-10 scale (0–10): \
+                     the regression is used outside the conditions it was fitted to; not reported"
+                );
+            }
+        }
     }
-    println!(
+    say!(
+        c,
         "shoulder torque / τS: max {:.3}, mean {:.3} (dynamic); max {:.3}, mean {:.3} (static)",
         s.dynamic.max_fraction,
         s.dynamic.mean_fraction,
         s.static_.max_fraction,
         s.static_.mean_fraction
-    );
-    let mut order: Vec<usize> = (0..ELEMENT_NAMES.len()).collect();
-    order.sort_by(|x, y| s.hold_nmfp[*y].total_cmp(&s.hold_nmfp[*x]));
-    println!("hold-window nMFP, highest first:");
-    for &i in order.iter().take(8) {
-        println!(
-            "  {:>2} {:<34} {:5.1} %",
-            i + 1,
-            ELEMENT_NAMES[i],
-            100.0 * s.hold_nmfp[i]
-        );
-    }
-    for (i, f) in eval.frames.iter().enumerate() {
-        if !f.status.is_solved() {
-            println!(
-                "  frame {} (t = {:.2} s): {:?}; rows that cannot be met: {:?}",
+    )?;
+    if s.hold_nmfp.iter().all(|v| v.is_finite()) {
+        let mut order: Vec<usize> = (0..ELEMENT_NAMES.len()).collect();
+        order.sort_by(|x, y| s.hold_nmfp[*y].total_cmp(&s.hold_nmfp[*x]));
+        say!(c, "hold-window nMFP, highest first:")?;
+        for &i in order.iter().take(8) {
+            say!(
+                c,
+                "  {:>2} {:<34} {:5.1} %",
                 i + 1,
-                eval.times_s[i],
-                f.status,
-                f.infeasible_rows
-            );
+                ELEMENT_NAMES[i],
+                100.0 * s.hold_nmfp[i]
+            )?;
         }
+    } else {
+        say!(
+            c,
+            "hold-window nMFP: none (frames in the hold window not solved)"
+        )?;
+    }
+    if let Some(report) = explain_unsolved(p.trial(), eval) {
+        say!(c, "{report}")?;
     }
     Ok(())
 }
 
+/// Write the set; returns the lines to print once it is written.
 fn write_outputs(
     scenario: &Scenario,
     out: &Path,
+    writer: &Writer,
     dump_system: Option<usize>,
     p: &mut Pipeline,
     eval: &Evaluation,
-) -> Result<()> {
-    let mut writer = Writer::new(true);
-    if let Some(f) = &scenario.file {
-        writer = writer.protect(f);
-        if out.exists() && std::fs::canonicalize(out).ok() == std::fs::canonicalize(f).ok() {
-            bail!("--out is the input file");
-        }
-    }
+) -> Result<Vec<String>> {
     let files = trial_files(scenario, eval);
     let mut texts: Vec<(String, String)> = files
         .iter()
         .map(|f| (f.name.to_string(), f.text.clone()))
         .collect();
+    let mut lines = Vec::new();
     if let Some(k) = dump_system {
         let Some(sys) = p.system(k.wrapping_sub(1))? else {
             bail!(
-                "--dump-system {k}: the trial has frames 1–{}",
+                "--dump-system {k}: the trial has frames 1–{} (nothing written)",
                 eval.frames.len()
             );
         };
         texts.push((format!("system_frame{k}.csv"), system_csv(&sys)));
+        lines.push(format!(
+            "wrote system_frame{k}.csv (22 rows × 60 unknowns, then the bounds)"
+        ));
     }
     let refs: Vec<(&str, &[u8])> = texts
         .iter()
         .map(|(n, t)| (n.as_str(), t.as_bytes()))
         .collect();
     writer.write_all(out, &refs)?;
-    if let Some(k) = dump_system {
-        println!("wrote system_frame{k}.csv (22 rows × 60 unknowns, then the bounds)");
-    }
-    println!(
+    lines.push(format!(
         "wrote frames.csv, summary.json, summary.csv, forces.sto in {}",
         out.display()
-    );
-    Ok(())
+    ));
+    Ok(lines)
 }

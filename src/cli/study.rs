@@ -25,7 +25,8 @@ pub struct StudyArgs {
     /// Stability multipliers ϑ, comma-separated.
     #[arg(long, value_delimiter = ',', default_value = "1.0")]
     pub theta: Vec<f64>,
-    /// Output CSV (one row per trial; schema in `shoulderlab::export::study`).
+    /// Output CSV (one row per trial; schema in `shoulderlab::export::study`; `-`: standard
+    /// output, the summary then on standard error).
     #[arg(long)]
     pub out: PathBuf,
     /// Overwrite an existing output.
@@ -36,7 +37,7 @@ pub struct StudyArgs {
     pub solver: String,
 }
 
-pub fn study(a: &StudyArgs) -> Result<()> {
+pub fn study(a: &StudyArgs) -> Result<super::Status> {
     if a.grid != "dissertation" {
         bail!("--grid {:?}: only `dissertation` is available", a.grid);
     }
@@ -66,10 +67,11 @@ pub fn study(a: &StudyArgs) -> Result<()> {
     }
     bar.finish_and_clear();
     writer.write(&a.out, out.as_bytes())?;
-    println!(
+    super::say!(
+        super::Console::new(shoulderlab::export::write::is_stdout(&a.out)),
         "{total} trials in {:.1} s; wrote {}",
         started.elapsed().as_secs_f64(),
         a.out.display()
-    );
-    Ok(())
+    )?;
+    Ok(super::Status::Done)
 }

@@ -5,6 +5,8 @@ use anyhow::Result;
 
 use shoulderlab::scenario::Scenario;
 
-pub fn summary() -> Result<()> {
-    super::run::run_scenario(&Scenario::default(), None, None)
+use super::Status;
+
+pub fn summary() -> Result<Status> {
+    super::run::run_scenario(&Scenario::default(), None, None, false)
 }

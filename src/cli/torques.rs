@@ -1,16 +1,21 @@
 //! `shoulderlab torques`: inverse dynamics of a motion file (TRC, C3D or CSV): the shoulder
-//! torque summary, dynamic and static side by side, and optionally the per-frame loads as CSV.
+//! torque summary, dynamic and static side by side, and optionally the per-frame loads as CSV
+//! (`--csv -`: to standard output, the summary then on standard error). The CSV is written
+//! before the summary is printed.
 
 use std::path::PathBuf;
 
 use anyhow::Result;
 use clap::Args;
 
+use shoulderlab::export::format::{eng, quantity};
+use shoulderlab::export::write::is_stdout;
 use shoulderlab::export::{torques_csv, Writer};
 use shoulderlab::motion::joint_centres::HhcSource;
 use shoulderlab::scenario::{subject_preset, Load, Scenario};
 
 use super::args::MotionArgs;
+use super::{say, Console, Status};
 
 #[derive(Args, Clone)]
 pub struct TorquesArgs {
@@ -24,15 +29,19 @@ pub struct TorquesArgs {
     pub load: Load,
     #[command(flatten)]
     pub motion: MotionArgs,
-    /// Write per-frame loads to this CSV file.
+    /// Write per-frame loads to this CSV file (`-`: standard output).
     #[arg(long)]
     pub csv: Option<PathBuf>,
     /// Overwrite an existing CSV file.
     #[arg(long)]
     pub force: bool,
+    /// Let implausible values through (a hand load over 50 kg or 300 % of strength, a sample
+    /// rate outside 10–2000 Hz) instead of refusing them.
+    #[arg(long)]
+    pub allow_implausible: bool,
 }
 
-pub fn torques(a: &TorquesArgs) -> Result<()> {
+pub fn torques(a: &TorquesArgs) -> Result<Status> {
     let scenario = Scenario {
         subject: subject_preset(&a.subject)?,
         file: Some(a.file.clone()),
@@ -40,27 +49,40 @@ pub fn torques(a: &TorquesArgs) -> Result<()> {
         load: a.load,
         ..Scenario::default()
     };
-    let writer = Writer::new(a.force).protect(&a.file);
+    let writer = Writer::new(a.force).protect_all(super::args::inputs(&scenario));
     if let Some(out) = &a.csv {
         writer.check(out)?;
     }
+    let c = Console::new(a.csv.as_deref().is_some_and(is_stdout));
+    super::args::check_plausible(a.load, None, a.allow_implausible)?;
     let mut pipeline = scenario.pipeline()?;
+    super::args::check_rate(&mut pipeline, a.allow_implausible)?;
     let report = pipeline.motion_report()?.clone();
     let rate = pipeline.motion()?.sample_rate_hz;
     let (id, load_kg) = pipeline.dynamics()?;
-    println!("{}: {} frames at {} Hz", a.file.display(), id.len(), rate);
+    if let Some(out) = &a.csv {
+        writer.write(out, torques_csv(id).as_bytes())?;
+    }
+    say!(
+        c,
+        "{}: {} frames at {} Hz",
+        a.file.display(),
+        id.len(),
+        rate
+    )?;
     if let Some(n) = &report.unit_note {
-        println!("  {n}");
+        say!(c, "  {n}")?;
     }
     if !report.gaps.is_empty() {
-        println!("  filled gaps: {}", report.gaps);
+        say!(c, "  filled gaps: {}", report.gaps)?;
     }
     if let HhcSource::Estimated {
         frame_from,
         lab_vertical,
     } = &report.hhc
     {
-        println!(
+        say!(
+            c,
             "  HHC estimated from AC and the sternum frame ({}){}",
             frame_from.join(", "),
             if *lab_vertical {
@@ -68,21 +90,22 @@ pub fn torques(a: &TorquesArgs) -> Result<()> {
             } else {
                 ""
             }
-        );
+        )?;
     }
     let subject = &scenario.subject;
-    println!(
-        "  subject {} (τS {:.1} N·m), hand load {:.3} kg{}",
+    say!(
+        c,
+        "  subject {} (τS {:.1} N·m), hand load {}{}",
         subject.name,
         subject.strength_nm,
-        load_kg,
+        quantity(load_kg, "kg"),
         match a.load {
-            Load::PercentOfStrength(p) => format!(" ({p} % of strength)"),
+            Load::PercentOfStrength(p) => format!(" ({} % of strength)", eng(p)),
             Load::Kg(_) => String::new(),
         }
-    );
+    )?;
     let (d, s) = (&id.dynamic_summary, &id.static_summary);
-    println!("  resultant shoulder torque      dynamic      static");
+    say!(c, "  resultant shoulder torque      dynamic      static")?;
     let rows = [
         ("maximum [N·m]", d.max_nm, s.max_nm, 3),
         ("mean [N·m]", d.mean_nm, s.mean_nm, 3),
@@ -96,18 +119,34 @@ pub fn torques(a: &TorquesArgs) -> Result<()> {
             4,
         ),
     ];
+    let overflowed = rows.iter().any(|r| !r.1.is_finite() || !r.2.is_finite());
     for (name, dv, sv, digits) in rows {
-        println!("    {name:<26}{dv:>9.digits$}   {sv:>9.digits$}");
+        let show = |v: f64| {
+            if !v.is_finite() {
+                format!("{:>9}", "—")
+            } else if v.abs() < 1e6 {
+                format!("{v:>9.digits$}")
+            } else {
+                format!("{:>9}", eng(v))
+            }
+        };
+        say!(c, "    {name:<26}{}   {}", show(dv), show(sv))?;
+    }
+    if overflowed {
+        say!(
+            c,
+            "  —: the value overflowed (the hand load is beyond what can be computed); lower --load"
+        )?;
     }
     if !id.straight_elbow_frames.is_empty() {
-        println!(
+        say!(
+            c,
             "  {} frames with a nearly straight elbow (flexion axis held)",
             id.straight_elbow_frames.len()
-        );
+        )?;
     }
-    if let Some(out) = &a.csv {
-        writer.write(out, torques_csv(id).as_bytes())?;
-        println!("  wrote {}", out.display());
+    if let Some(out) = a.csv.as_deref().filter(|p| !is_stdout(p)) {
+        say!(c, "  wrote {}", out.display())?;
     }
-    Ok(())
+    Ok(Status::Done)
 }

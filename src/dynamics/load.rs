@@ -99,7 +99,7 @@ pub enum LoadError {
         text: String,
     },
     /// Negative, NaN or infinite.
-    #[error("load {text:?}: must be a non-negative number")]
+    #[error("load {text:?}: must be a finite, non-negative number (beyond about 1.8e308 a number is infinite)")]
     Range {
         /// What was given.
         text: String,

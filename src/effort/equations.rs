@@ -25,6 +25,12 @@ pub const BORG_MIN: f64 = 0.0;
 /// Upper end of the modified Borg CR-10 scale.
 pub const BORG_MAX: f64 = 10.0;
 
+/// Whether `effort` is a finite rating on the Borg CR-10 scale ([`BORG_MIN`]–[`BORG_MAX`]);
+/// a regression value outside it is an extrapolation, reported as such (issue 16).
+pub fn within_scale(effort: f64) -> bool {
+    effort.is_finite() && (BORG_MIN..=BORG_MAX).contains(&effort)
+}
+
 /// Inputs of the effort regressions (dissertation eqs 7–8), in the units eq 8 uses.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EffortInputs {

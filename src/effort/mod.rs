@@ -41,8 +41,9 @@ pub mod report;
 pub mod stats;
 
 pub use equations::{
-    effort_eq7, effort_eq8, elevation_cm_above_seat, BorgEffort, EffortInputs, BORG_MAX, BORG_MIN,
-    EQ7_SLOPE, EQ8_AZIMUTH_CENTRE_DEG, EQ8_ELEVATION_CENTRE_CM, EQ8_INTERCEPT, EQ8_R2,
+    effort_eq7, effort_eq8, elevation_cm_above_seat, within_scale, BorgEffort, EffortInputs,
+    BORG_MAX, BORG_MIN, EQ7_SLOPE, EQ8_AZIMUTH_CENTRE_DEG, EQ8_ELEVATION_CENTRE_CM, EQ8_INTERCEPT,
+    EQ8_R2,
 };
 pub use error::{EffortError, FitError};
 pub use fit::{

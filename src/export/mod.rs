@@ -31,6 +31,7 @@
 //! Units are in the column names (`_n`, `_nm`, `_s`, `_pct`); nMFP columns of the study and
 //! summary are fractions of F_max, those of the frames CSV percent.
 
+pub mod format;
 pub mod pose;
 pub mod study;
 pub mod svg;

@@ -12,6 +12,7 @@
 //! max_residual`, then for every element NN = 01…38 (Appendix F number, snake-case name)
 //! `peak_nmfp_NN_name` and then `hold_nmfp_NN_name` (nMFP as a fraction of F_max).
 
+use super::format::cell;
 use crate::model::asset::{snake_case, ELEMENT_NAMES, N_ELEMENTS};
 use crate::motion::reach::Target;
 use crate::pipeline::Evaluation;
@@ -70,27 +71,27 @@ pub fn study_header() -> Vec<String> {
 /// One study row, in [`study_header`] order.
 pub fn study_row(c: &Condition, eval: &Evaluation) -> Vec<String> {
     let s = &eval.summary;
-    let num = |v: Option<f64>| v.map_or_else(String::new, |x| x.to_string());
+    let num = |v: Option<f64>| v.map_or_else(String::new, cell);
     let mut r = vec![
         c.subject.clone(),
         c.target.azimuth_deg.to_string(),
         c.target.elevation_deg.to_string(),
         c.target.distance_pct.to_string(),
         c.load_pct.to_string(),
-        s.load_kg.to_string(),
+        cell(s.load_kg),
         c.theta.to_string(),
-        s.dynamic.max_fraction.to_string(),
-        s.dynamic.mean_fraction.to_string(),
-        s.dynamic.integrated_fraction_s.to_string(),
-        s.static_.max_fraction.to_string(),
-        s.static_.mean_fraction.to_string(),
-        s.static_.integrated_fraction_s.to_string(),
+        cell(s.dynamic.max_fraction),
+        cell(s.dynamic.mean_fraction),
+        cell(s.dynamic.integrated_fraction_s),
+        cell(s.static_.max_fraction),
+        cell(s.static_.mean_fraction),
+        cell(s.static_.integrated_fraction_s),
         num(s.effort_eq7),
         num(s.effort_eq8),
         s.infeasible_frames.to_string(),
-        s.max_residual.to_string(),
+        cell(s.max_residual),
     ];
-    r.extend(s.peak_nmfp.iter().map(|v| v.to_string()));
-    r.extend(s.hold_nmfp.iter().map(|v| v.to_string()));
+    r.extend(s.peak_nmfp.iter().map(|v| cell(*v)));
+    r.extend(s.hold_nmfp.iter().map(|v| cell(*v)));
     r
 }

@@ -3,9 +3,15 @@
 //!
 //! In: an [`Evaluation`] and the [`Scenario`] that made it. Out: file texts; [`trial_files`]
 //! gives the set that `shoulderlab run --out` and the app's export write.
+//!
+//! A failure is never a value: a frame that is not solved has its `status` and empty cells in
+//! place of forces, nMFP and contact forces in the frames CSV, is left out of the .sto (OpenSim
+//! storage has no empty cell), and a summary value that has no solved frame behind it is an
+//! empty cell with a `status` in the summary CSV and `null` with a `status` in the JSON.
 
 use std::fmt::Write as _;
 
+use super::format::cell;
 use super::study::element_stem;
 use super::SCHEMA_VERSION;
 use crate::equilibrium::{GH, N_UNKNOWNS};
@@ -65,34 +71,41 @@ pub fn frames_csv(eval: &Evaluation) -> String {
             .and_then(|p| serde_json::to_value(p).ok())
             .and_then(|v| v.as_str().map(str::to_string))
             .unwrap_or_default();
+        let solved = f.status.is_solved();
         let _ = write!(
             out,
             "{},{},{:?},{},{},{},{},{},{},{}",
-            eval.times_s[i],
+            cell(eval.times_s[i]),
             phase,
             f.status,
-            f.relative_residual,
-            l.shoulder_torque_nm,
-            eval.dynamics.static_loads[i].shoulder_torque_nm,
-            m.x,
-            m.y,
-            m.z,
-            l.elbow_flexion_torque_nm
+            if solved {
+                cell(f.relative_residual)
+            } else {
+                String::new()
+            },
+            cell(l.shoulder_torque_nm),
+            cell(eval.dynamics.static_loads[i].shoulder_torque_nm),
+            cell(m.x),
+            cell(m.y),
+            cell(m.z),
+            cell(l.elbow_flexion_torque_nm)
         );
+        // An unsolved frame has no forces: empty cells (its status says why).
+        let solver_cell = |v: f64| if solved { cell(v) } else { String::new() };
         for k in 0..N_ELEMENTS {
-            let _ = write!(out, ",{}", f.x[k]);
+            let _ = write!(out, ",{}", solver_cell(f.x[k]));
         }
         for k in 0..N_ELEMENTS {
-            let _ = write!(out, ",{}", 100.0 * f.nmfp[k]);
+            let _ = write!(out, ",{}", solver_cell(100.0 * f.nmfp[k]));
         }
         for k in GH..N_UNKNOWNS {
-            let _ = write!(out, ",{}", f.x[k]);
+            let _ = write!(out, ",{}", solver_cell(f.x[k]));
         }
-        let g = f.gh_force_glenoid;
+        let g = f.gh_force_glenoid.map(solver_cell);
         let rows: Vec<String> = f
             .infeasible_rows
             .iter()
-            .map(|(r, v)| format!("{r}: {v:.3}"))
+            .map(|(r, v)| format!("{r}: {}", super::format::eng(*v)))
             .collect();
         let _ = writeln!(out, ",{},{},{},\"{}\"", g[0], g[1], g[2], rows.join("; "));
     }
@@ -100,12 +113,16 @@ pub fn frames_csv(eval: &Evaluation) -> String {
 }
 
 /// OpenSim storage (`.sto`) of the element forces [N] over time (column labels = element
-/// stems), readable by OpenSim's plotting tools.
+/// stems), readable by OpenSim's plotting tools. Frames that are not solved are left out (the
+/// format has no empty cell; their times are missing rows).
 pub fn forces_sto(eval: &Evaluation, name: &str) -> String {
     let mut out = String::new();
+    let solved = |f: &&crate::pipeline::FrameResult| {
+        f.status.is_solved() && f.x.iter().take(N_ELEMENTS).all(|v| v.is_finite())
+    };
     let _ = writeln!(out, "{name}");
     let _ = writeln!(out, "version=1");
-    let _ = writeln!(out, "nRows={}", eval.frames.len());
+    let _ = writeln!(out, "nRows={}", eval.frames.iter().filter(solved).count());
     let _ = writeln!(out, "nColumns={}", N_ELEMENTS + 1);
     let _ = writeln!(out, "inDegrees=no");
     let _ = writeln!(out, "endheader");
@@ -113,6 +130,9 @@ pub fn forces_sto(eval: &Evaluation, name: &str) -> String {
     h.extend((0..N_ELEMENTS).map(element_stem));
     let _ = writeln!(out, "{}", h.join("\t"));
     for (i, f) in eval.frames.iter().enumerate() {
+        if !solved(&f) {
+            continue;
+        }
         let mut row = vec![eval.times_s[i].to_string()];
         row.extend(f.x.iter().take(N_ELEMENTS).map(|v| v.to_string()));
         let _ = writeln!(out, "{}", row.join("\t"));
@@ -125,36 +145,70 @@ pub fn forces_sto(eval: &Evaluation, name: &str) -> String {
 /// peaks.
 pub fn summary_json(scenario: &Scenario, eval: &Evaluation) -> serde_json::Value {
     let s = &eval.summary;
+    let unsolved = scenario
+        .trial()
+        .ok()
+        .and_then(|t| crate::scenario::explain_unsolved(&t, eval));
     serde_json::json!({
         "schema": SCHEMA_VERSION,
         "scenario": scenario,
         "command": scenario.to_run_args().map(|a| format!("shoulderlab run {}", a.join(" "))),
         "frames": eval.frames.len(),
+        "status": trial_status(eval),
+        "unsolved": unsolved.map(|u| serde_json::json!({
+            "frames": u.frames,
+            "which": u.which,
+            "rows": u.rows,
+            "advice": u.advice,
+            "message": u.to_string(),
+        })),
         "summary": s,
         "elements": (0..N_ELEMENTS).map(|i| serde_json::json!({
             "number": i + 1,
             "name": ELEMENT_NAMES[i],
-            "fmax_n": eval.fmax_n[i],
-            "peak_nmfp": s.peak_nmfp[i],
-            "hold_nmfp": s.hold_nmfp[i],
+            "fmax_n": super::format::json_number(eval.fmax_n[i]),
+            "peak_nmfp": super::format::json_number(s.peak_nmfp[i]),
+            "hold_nmfp": super::format::json_number(s.hold_nmfp[i]),
+            "status": element_status(s.peak_nmfp[i], s.hold_nmfp[i]),
         })).collect::<Vec<_>>(),
     })
 }
 
-/// One row per element: `element, name, fmax_n, peak_nmfp, hold_nmfp` (nMFP as a fraction of
-/// F_max).
+/// The trial's `status`: `solved`, or `N of M frames not solved`.
+fn trial_status(eval: &Evaluation) -> String {
+    match eval.summary.infeasible_frames {
+        0 => "solved".to_string(),
+        n => format!("{n} of {} frames not solved", eval.frames.len()),
+    }
+}
+
+/// An element row's `status`: `ok`, `no frame solved`, or `hold window not solved`.
+fn element_status(peak: f64, hold: f64) -> &'static str {
+    if !peak.is_finite() {
+        "no frame solved"
+    } else if !hold.is_finite() {
+        "hold window not solved"
+    } else {
+        "ok"
+    }
+}
+
+/// One row per element: `element, name, fmax_n, peak_nmfp, hold_nmfp, status` (nMFP as a
+/// fraction of F_max; an empty cell where no solved frame gives the value, the `status` saying
+/// why: `ok`, `no frame solved`, `hold window not solved`).
 pub fn summary_csv(eval: &Evaluation) -> String {
     let s = &eval.summary;
-    let mut csv = String::from("element,name,fmax_n,peak_nmfp,hold_nmfp\n");
+    let mut csv = String::from("element,name,fmax_n,peak_nmfp,hold_nmfp,status\n");
     for (i, name) in ELEMENT_NAMES.iter().enumerate() {
         let _ = writeln!(
             csv,
-            "{},{},{},{},{}",
+            "{},{},{},{},{},{}",
             i + 1,
             name,
-            eval.fmax_n[i],
-            s.peak_nmfp[i],
-            s.hold_nmfp[i]
+            cell(eval.fmax_n[i]),
+            cell(s.peak_nmfp[i]),
+            cell(s.hold_nmfp[i]),
+            element_status(s.peak_nmfp[i], s.hold_nmfp[i])
         );
     }
     csv

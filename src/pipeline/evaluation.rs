@@ -45,7 +45,8 @@ pub struct TrialSummary {
     pub load_kg: f64,
     /// Dynamic resultant shoulder torque summary.
     pub dynamic: TorqueSummary,
-    /// Static resultant shoulder torque summary.
+    /// Static resultant shoulder torque summary (JSON key `static`).
+    #[serde(rename = "static")]
     pub static_: TorqueSummary,
     /// Effort by eq 7 (0–10 Borg CR-10, raw regression value), synthesized reaches only.
     pub effort_eq7: Option<f64>,
@@ -53,9 +54,11 @@ pub struct TrialSummary {
     pub effort_eq8: Option<f64>,
     /// Frames not solved (infeasible or not converged).
     pub infeasible_frames: usize,
-    /// Largest relative equilibrium residual of the solved frames.
+    /// Largest relative equilibrium residual of the solved frames (NaN, written as null or an
+    /// empty cell, when none is solved).
     pub max_residual: f64,
-    /// Peak nMFP per element over the trial (solved frames).
+    /// Peak nMFP per element over the trial (solved frames; NaN, written as null, when no frame
+    /// is solved).
     pub peak_nmfp: Vec<f64>,
     /// Mean nMFP per element in the hold window (midpoint ± 0.5 s; MODEL.md §7).
     pub hold_nmfp: Vec<f64>,
@@ -152,7 +155,13 @@ pub fn summarise(
         .collect();
     let solved: Vec<&FrameResult> = frames.iter().filter(|f| f.status.is_solved()).collect();
     let peak_nmfp = (0..N_ELEMENTS)
-        .map(|k| solved.iter().map(|f| f.nmfp[k]).fold(0.0, f64::max))
+        .map(|k| {
+            if solved.is_empty() {
+                f64::NAN
+            } else {
+                solved.iter().map(|f| f.nmfp[k]).fold(0.0, f64::max)
+            }
+        })
         .collect();
     let hold_nmfp = (0..N_ELEMENTS)
         .map(|k| {
@@ -190,10 +199,14 @@ pub fn summarise(
         dynamic: id.dynamic_summary,
         static_: id.static_summary,
         infeasible_frames: frames.len() - solved.len(),
-        max_residual: solved
-            .iter()
-            .map(|f| f.relative_residual)
-            .fold(0.0, f64::max),
+        max_residual: if solved.is_empty() {
+            f64::NAN
+        } else {
+            solved
+                .iter()
+                .map(|f| f.relative_residual)
+                .fold(0.0, f64::max)
+        },
         peak_nmfp,
         hold_nmfp,
     };

@@ -16,6 +16,8 @@
 //! that a link gives only what the panel can show.
 
 pub mod link;
+pub mod ranges;
+pub mod unsolved;
 
 use std::path::PathBuf;
 
@@ -28,6 +30,8 @@ use crate::motion::reach::{ReachTiming, Target};
 use crate::motion::DEFAULT_MAX_GAP_FRAMES;
 use crate::pipeline::{MotionSource, Pipeline, PipelineError, Trial};
 use crate::solve::{SolveOptions, SolverKind};
+pub use ranges::*;
+pub use unsolved::{explain_unsolved, UnsolvedReport};
 
 /// How a motion file is read (every command that reads motion shares these).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -402,84 +406,6 @@ pub enum SubjectPresetError {
     #[error(transparent)]
     Invalid(#[from] SubjectError),
 }
-
-/// The accepted range of a numeric field of the app's panel and of the share link.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct FieldRange {
-    /// Smallest value.
-    pub min: f64,
-    /// Largest value.
-    pub max: f64,
-    /// Unit as shown ("" when none).
-    pub unit: &'static str,
-}
-
-impl FieldRange {
-    /// The range for a slider.
-    pub fn inclusive(&self) -> std::ops::RangeInclusive<f64> {
-        self.min..=self.max
-    }
-
-    /// Whether `x` is a finite number in the range.
-    pub fn contains(&self, x: f64) -> bool {
-        x.is_finite() && (self.min..=self.max).contains(&x)
-    }
-}
-
-/// Target azimuth [deg].
-pub const AZIMUTH_RANGE: FieldRange = FieldRange {
-    min: -45.0,
-    max: 135.0,
-    unit: "°",
-};
-/// Target elevation [deg].
-pub const ELEVATION_RANGE: FieldRange = FieldRange {
-    min: -30.0,
-    max: 90.0,
-    unit: "°",
-};
-/// Target distance [% of maximum reach].
-pub const DISTANCE_RANGE: FieldRange = FieldRange {
-    min: 30.0,
-    max: 100.0,
-    unit: "% of reach",
-};
-/// Hand load [% of strength].
-pub const LOAD_PCT_RANGE: FieldRange = FieldRange {
-    min: 0.0,
-    max: 60.0,
-    unit: "% of strength",
-};
-/// Hand load [kg].
-pub const LOAD_KG_RANGE: FieldRange = FieldRange {
-    min: 0.0,
-    max: 15.0,
-    unit: "kg",
-};
-/// Stability multiplier ϑ (the study's range).
-pub const THETA_RANGE: FieldRange = FieldRange {
-    min: 0.4,
-    max: 1.0,
-    unit: "",
-};
-/// Stature [m].
-pub const STATURE_RANGE: FieldRange = FieldRange {
-    min: 1.4,
-    max: 2.1,
-    unit: "m",
-};
-/// Body mass [kg].
-pub const MASS_RANGE: FieldRange = FieldRange {
-    min: 40.0,
-    max: 150.0,
-    unit: "kg",
-};
-/// Shoulder strength τS [N·m].
-pub const STRENGTH_RANGE: FieldRange = FieldRange {
-    min: 20.0,
-    max: 150.0,
-    unit: "N·m",
-};
 
 #[cfg(test)]
 mod tests {

@@ -1,0 +1,135 @@
+//! The accepted ranges of the scenario's numeric fields (the app's sliders, the share link)
+//! and the plausibility limits of what a command reads.
+//!
+//! In: nothing. Out: [`FieldRange`] constants.
+
+/// The accepted range of a numeric field of the app's panel and of the share link.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FieldRange {
+    /// Smallest value.
+    pub min: f64,
+    /// Largest value.
+    pub max: f64,
+    /// Unit as shown ("" when none).
+    pub unit: &'static str,
+}
+
+impl FieldRange {
+    /// The range for a slider.
+    pub fn inclusive(&self) -> std::ops::RangeInclusive<f64> {
+        self.min..=self.max
+    }
+
+    /// Whether `x` is a finite number in the range.
+    pub fn contains(&self, x: f64) -> bool {
+        x.is_finite() && (self.min..=self.max).contains(&x)
+    }
+}
+
+/// Target azimuth [deg].
+pub const AZIMUTH_RANGE: FieldRange = FieldRange {
+    min: -45.0,
+    max: 135.0,
+    unit: "°",
+};
+/// Target elevation [deg].
+pub const ELEVATION_RANGE: FieldRange = FieldRange {
+    min: -30.0,
+    max: 90.0,
+    unit: "°",
+};
+/// Target distance [% of maximum reach].
+pub const DISTANCE_RANGE: FieldRange = FieldRange {
+    min: 30.0,
+    max: 100.0,
+    unit: "% of reach",
+};
+/// Hand load [% of strength].
+pub const LOAD_PCT_RANGE: FieldRange = FieldRange {
+    min: 0.0,
+    max: 60.0,
+    unit: "% of strength",
+};
+/// Hand load [kg].
+pub const LOAD_KG_RANGE: FieldRange = FieldRange {
+    min: 0.0,
+    max: 15.0,
+    unit: "kg",
+};
+/// Stability multiplier ϑ (the study's range).
+pub const THETA_RANGE: FieldRange = FieldRange {
+    min: 0.4,
+    max: 1.0,
+    unit: "",
+};
+/// Stature [m].
+pub const STATURE_RANGE: FieldRange = FieldRange {
+    min: 1.4,
+    max: 2.1,
+    unit: "m",
+};
+/// Body mass [kg].
+pub const MASS_RANGE: FieldRange = FieldRange {
+    min: 40.0,
+    max: 150.0,
+    unit: "kg",
+};
+/// Shoulder strength τS [N·m].
+pub const STRENGTH_RANGE: FieldRange = FieldRange {
+    min: 20.0,
+    max: 150.0,
+    unit: "N·m",
+};
+
+/// Plausibility limits of what a person can hold or a lab records (issue 16): a value outside
+/// them is refused unless the command's `--allow-implausible` lets it through. **Decision**
+/// (DECISIONS-hostile.md): a hand load ≤ 50 kg and ≤ 300 % of strength; a reach target at
+/// ≥ 30 % of maximum reach (closer, a forward target is at or inside the trunk); a motion
+/// file's sample rate 10–2000 Hz.
+pub const PLAUSIBLE_LOAD_KG: f64 = 50.0;
+/// Largest plausible hand load [% of strength] ([`PLAUSIBLE_LOAD_KG`]).
+pub const PLAUSIBLE_LOAD_PCT: f64 = 300.0;
+/// Smallest plausible target distance [% of maximum reach] ([`PLAUSIBLE_LOAD_KG`]).
+pub const PLAUSIBLE_MIN_DISTANCE_PCT: f64 = 30.0;
+/// Plausible sample rates of a motion file [Hz] ([`PLAUSIBLE_LOAD_KG`]).
+pub const PLAUSIBLE_RATE_HZ: FieldRange = FieldRange {
+    min: 10.0,
+    max: 2000.0,
+    unit: "Hz",
+};
+
+/// What is implausible about a hand load and (for a synthesized reach) a target distance, one
+/// sentence each; empty when both are plausible.
+pub fn implausible_settings(load: crate::dynamics::Load, distance_pct: Option<f64>) -> Vec<String> {
+    use crate::dynamics::Load;
+    let mut out = Vec::new();
+    match load {
+        Load::Kg(kg) if kg > PLAUSIBLE_LOAD_KG => out.push(format!(
+            "--load {} kg: more than {PLAUSIBLE_LOAD_KG} kg in one hand",
+            crate::math::eng(kg)
+        )),
+        Load::PercentOfStrength(p) if p > PLAUSIBLE_LOAD_PCT => out.push(format!(
+            "--load {} %: more than {PLAUSIBLE_LOAD_PCT} % of strength",
+            crate::math::eng(p)
+        )),
+        _ => {}
+    }
+    if let Some(d) = distance_pct.filter(|d| *d < PLAUSIBLE_MIN_DISTANCE_PCT) {
+        out.push(format!(
+            "--distance {d}: a target closer than {PLAUSIBLE_MIN_DISTANCE_PCT} % of maximum reach is at or inside the body"
+        ));
+    }
+    out
+}
+
+/// What is implausible about a motion file's sample rate [Hz]; `None` when plausible.
+pub fn implausible_rate(rate_hz: f64) -> Option<String> {
+    (!PLAUSIBLE_RATE_HZ.contains(rate_hz)).then(|| {
+        format!(
+            "a sample rate of {} Hz is outside what motion capture records ({}–{} Hz): check the DataRate and the time column",
+            crate::math::eng(rate_hz),
+            PLAUSIBLE_RATE_HZ.min,
+            PLAUSIBLE_RATE_HZ.max
+        )
+    })
+}

@@ -1,0 +1,472 @@
+//! Hostile but realistic use of the command line (issue 16): outputs that must not lose data,
+//! failures that must not be printed as results, closed pipes, and files shaped as labs and
+//! OpenSim write them. Every test here failed on the code before issue 16.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_shoulderlab"))
+}
+
+fn tmpdir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("shoulderlab-hostile-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).expect("tmp");
+    d
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// A synthesized forward reach as a TRC file in `dir`.
+fn reach_trc(dir: &Path) -> PathBuf {
+    let trc = dir.join("ok.trc");
+    let out = bin()
+        .args([
+            "reach",
+            "--azimuth",
+            "0",
+            "--elevation",
+            "35",
+            "--distance",
+            "85",
+            "--out",
+        ])
+        .arg(&trc)
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{}", stderr(&out));
+    trc
+}
+
+/// Whether a table or document has a NaN or inf written as a number.
+fn has_non_finite(text: &str) -> bool {
+    text.split(|c: char| c == ',' || c == '\t' || c == '\n' || c == ' ' || c == ':')
+        .map(|c| c.trim().trim_matches('"').to_ascii_lowercase())
+        .any(|c| {
+            matches!(
+                c.as_str(),
+                "nan" | "inf" | "-inf" | "infinity" | "-infinity"
+            )
+        })
+}
+
+fn mkfifo(path: &Path) {
+    let st = Command::new("mkfifo").arg(path).status().expect("mkfifo");
+    assert!(st.success());
+}
+
+fn is_fifo(path: &Path) -> bool {
+    use std::os::unix::fs::FileTypeExt;
+    std::fs::symlink_metadata(path)
+        .map(|m| m.file_type().is_fifo())
+        .unwrap_or(false)
+}
+
+// ---- item 1: the output layer -------------------------------------------------------------
+
+#[test]
+fn run_out_never_writes_over_its_input_inside_the_folder() {
+    let dir = tmpdir("input-in-out");
+    let trc = reach_trc(&dir);
+    let input = dir.join("in");
+    std::fs::create_dir_all(&input).expect("dir");
+    let motion = input.join("frames.csv");
+    std::fs::copy(&trc, input.join("frames.trc")).expect("copy");
+    // A motion file called frames.csv in the output folder (CSV layout, metres).
+    let text = std::fs::read_to_string(&trc).expect("trc");
+    let lines: Vec<&str> = text.lines().collect();
+    let names: Vec<&str> = lines[3]
+        .split('\t')
+        .skip(2)
+        .filter(|n| !n.is_empty())
+        .collect();
+    let mut csv = String::from("# units=m\ntime");
+    for n in &names {
+        csv.push_str(&format!(",{n}_x,{n}_y,{n}_z"));
+    }
+    csv.push('\n');
+    for l in lines.iter().skip(5).filter(|l| !l.trim().is_empty()) {
+        let cells: Vec<&str> = l.split('\t').skip(1).collect();
+        csv.push_str(&cells.join(","));
+        csv.push('\n');
+    }
+    std::fs::write(&motion, &csv).expect("write");
+    let out = bin()
+        .current_dir(&dir)
+        .args(["run", "in/frames.csv", "--out", "in", "--force"])
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("is an input"), "{}", stderr(&out));
+    assert_eq!(std::fs::read_to_string(&motion).expect("read"), csv);
+    assert!(
+        !input.join("summary.json").exists(),
+        "nothing of the set written"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn torques_csv_refuses_a_symlink_even_with_force() {
+    let dir = tmpdir("symlink");
+    let trc = reach_trc(&dir);
+    let real = dir.join("real.csv");
+    std::fs::write(&real, "keep me").expect("write");
+    let link = dir.join("link.csv");
+    std::os::unix::fs::symlink(&real, &link).expect("symlink");
+    let out = bin()
+        .arg("torques")
+        .arg(&trc)
+        .arg("--csv")
+        .arg(&link)
+        .arg("--force")
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("symbolic link"), "{}", stderr(&out));
+    assert!(std::fs::symlink_metadata(&link)
+        .expect("link")
+        .file_type()
+        .is_symlink());
+    assert_eq!(std::fs::read_to_string(&real).expect("real"), "keep me");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn torques_csv_refuses_a_fifo_even_with_force() {
+    let dir = tmpdir("fifo-torques");
+    let trc = reach_trc(&dir);
+    let fifo = dir.join("device.csv");
+    mkfifo(&fifo);
+    let out = bin()
+        .arg("torques")
+        .arg(&trc)
+        .arg("--csv")
+        .arg(&fifo)
+        .arg("--force")
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("FIFO"), "{}", stderr(&out));
+    assert!(is_fifo(&fifo), "the FIFO is still a FIFO");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn run_out_with_a_fifo_in_the_set_writes_nothing_and_keeps_the_old_set() {
+    let dir = tmpdir("fifo-set");
+    let out_dir = dir.join("out");
+    std::fs::create_dir_all(&out_dir).expect("dir");
+    std::fs::write(out_dir.join("frames.csv"), "old frames").expect("write");
+    mkfifo(&out_dir.join("summary.csv"));
+    let out = bin()
+        .args([
+            "run",
+            "--azimuth",
+            "0",
+            "--elevation",
+            "35",
+            "--distance",
+            "85",
+            "--force",
+            "--out",
+        ])
+        .arg(&out_dir)
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("FIFO"), "{}", stderr(&out));
+    assert_eq!(
+        std::fs::read_to_string(out_dir.join("frames.csv")).expect("read"),
+        "old frames"
+    );
+    assert!(is_fifo(&out_dir.join("summary.csv")));
+    assert!(!out_dir.join("summary.json").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn run_out_needs_force_over_an_earlier_set() {
+    let dir = tmpdir("force-set");
+    let out_dir = dir.join("out");
+    let args = [
+        "run",
+        "--azimuth",
+        "0",
+        "--elevation",
+        "35",
+        "--distance",
+        "85",
+        "--out",
+    ];
+    let first = bin().args(args).arg(&out_dir).output().expect("runs");
+    assert!(first.status.success(), "{}", stderr(&first));
+    let before = std::fs::read(out_dir.join("frames.csv")).expect("frames");
+    let again = bin()
+        .args(args)
+        .arg(&out_dir)
+        .args(["--load", "10%"])
+        .output()
+        .expect("runs");
+    assert_eq!(again.status.code(), Some(2));
+    assert!(stderr(&again).contains("--force"), "{}", stderr(&again));
+    assert_eq!(
+        std::fs::read(out_dir.join("frames.csv")).expect("frames"),
+        before
+    );
+    let forced = bin()
+        .args(args)
+        .arg(&out_dir)
+        .args(["--load", "10%", "--force"])
+        .output()
+        .expect("runs");
+    assert!(forced.status.success(), "{}", stderr(&forced));
+    assert_ne!(
+        std::fs::read(out_dir.join("frames.csv")).expect("frames"),
+        before
+    );
+    let leftovers: Vec<_> = std::fs::read_dir(&out_dir)
+        .expect("dir")
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.starts_with('.'))
+        .collect();
+    assert!(leftovers.is_empty(), "temporaries left: {leftovers:?}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn dump_system_is_validated_before_anything_is_written() {
+    let dir = tmpdir("dump");
+    let reach = [
+        "run",
+        "--azimuth",
+        "0",
+        "--elevation",
+        "35",
+        "--distance",
+        "85",
+    ];
+    // Without --out it was silently ignored.
+    let out = bin()
+        .args(reach)
+        .args(["--dump-system", "3"])
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("--out"), "{}", stderr(&out));
+    // Frame 0 and a frame past the end: refused, the folder untouched.
+    let out_dir = dir.join("out");
+    for k in ["0", "9999"] {
+        let out = bin()
+            .args(reach)
+            .args(["--dump-system", k, "--out"])
+            .arg(&out_dir)
+            .output()
+            .expect("runs");
+        assert_eq!(out.status.code(), Some(2), "{k}: {}", stderr(&out));
+        assert!(
+            !out_dir.join("frames.csv").exists(),
+            "--dump-system {k}: nothing written"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn pose_svg_needs_force_and_dash_is_standard_output() {
+    let dir = tmpdir("pose-svg");
+    let svg = dir.join("pose.svg");
+    std::fs::write(&svg, "old drawing").expect("write");
+    let out = bin()
+        .args(["pose", "--svg"])
+        .arg(&svg)
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("--force"), "{}", stderr(&out));
+    assert_eq!(std::fs::read_to_string(&svg).expect("svg"), "old drawing");
+    let out = bin()
+        .args(["pose", "--force", "--svg"])
+        .arg(&svg)
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(std::fs::read_to_string(&svg)
+        .expect("svg")
+        .starts_with("<svg"));
+    let out = bin()
+        .current_dir(&dir)
+        .args(["pose", "--svg", "-"])
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(stdout(&out).starts_with("<svg"), "{}", stdout(&out));
+    assert!(
+        !dir.join("-").exists(),
+        "`-` is standard output, not a file"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn torques_csv_dash_writes_the_table_to_standard_output() {
+    let dir = tmpdir("dash");
+    let trc = reach_trc(&dir);
+    let out = bin()
+        .current_dir(&dir)
+        .arg("torques")
+        .arg(&trc)
+        .args(["--csv", "-"])
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(text.starts_with("time_s,"), "{text}");
+    assert_eq!(text.lines().count(), 176);
+    assert!(
+        stderr(&out).contains("mean / τS"),
+        "the summary goes to stderr"
+    );
+    assert!(!dir.join("-").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+// ---- item 2: a failure is never a value ---------------------------------------------------
+
+#[test]
+fn unsolved_frames_are_explained_and_never_written_as_nan() {
+    let dir = tmpdir("unsolved");
+    let trc = reach_trc(&dir);
+    let out_dir = dir.join("out");
+    let out = bin()
+        .arg("run")
+        .arg(&trc)
+        .args(["--load", "1000%", "--allow-implausible", "--out"])
+        .arg(&out_dir)
+        .output()
+        .expect("runs");
+    let text = stdout(&out);
+    assert_eq!(
+        out.status.code(),
+        Some(1),
+        "finished with unsolved frames: {text}{}",
+        stderr(&out)
+    );
+    assert!(!text.contains("NaN"), "{text}");
+    assert!(text.contains("175 of 175 frames not solved"), "{text}");
+    assert!(
+        text.contains("1000 % of strength") && text.contains("--load"),
+        "{text}"
+    );
+    for f in ["frames.csv", "summary.csv", "summary.json", "forces.sto"] {
+        let body = std::fs::read_to_string(out_dir.join(f)).expect(f);
+        assert!(!has_non_finite(&body), "{f} holds NaN or inf");
+    }
+    let summary = std::fs::read_to_string(out_dir.join("summary.csv")).expect("summary");
+    assert!(
+        summary
+            .lines()
+            .nth(1)
+            .expect("row")
+            .ends_with(",,,no frame solved"),
+        "{summary}"
+    );
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out_dir.join("summary.json")).expect("json"))
+            .expect("json");
+    assert!(json["elements"][0]["hold_nmfp"].is_null());
+    assert_eq!(json["elements"][0]["status"], "no frame solved");
+    assert_eq!(json["unsolved"]["frames"], 175);
+    assert!(
+        json["summary"].get("static").is_some(),
+        "key `static`, not `static_`"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_huge_load_is_printed_short_and_never_as_inf() {
+    let dir = tmpdir("huge-load");
+    let trc = reach_trc(&dir);
+    let out = bin()
+        .arg("torques")
+        .arg(&trc)
+        .args(["--load=1e308kg", "--allow-implausible", "--csv"])
+        .arg(dir.join("t.csv"))
+        .output()
+        .expect("runs");
+    let text = stdout(&out);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(text.contains("100e306 kg"), "{text}");
+    assert!(!text.contains("inf") && !text.contains("NaN"), "{text}");
+    let csv = std::fs::read_to_string(dir.join("t.csv")).expect("csv");
+    assert!(!has_non_finite(&csv), "{csv}");
+    assert!(csv.lines().nth(1).expect("row").ends_with("not finite"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn effort_outside_the_borg_scale_is_not_reported_as_a_rating() {
+    let out = bin()
+        .args([
+            "run",
+            "--azimuth",
+            "0",
+            "--elevation",
+            "35",
+            "--distance",
+            "30",
+            "--load",
+            "0kg",
+        ])
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    let line = text
+        .lines()
+        .find(|l| l.contains("Borg CR-10"))
+        .expect("effort line");
+    assert!(!line.contains("-0.") && !line.contains(" -"), "{line}");
+    assert!(line.contains("outside the scale"), "{line}");
+    assert!(stderr(&out).contains("outside the Borg CR-10 scale"));
+}
+
+// ---- item 6: broken pipes -----------------------------------------------------------------
+
+#[test]
+fn a_closed_pipe_ends_quietly_after_the_files_are_written() {
+    let dir = tmpdir("pipe");
+    let trc = reach_trc(&dir);
+    let csv = dir.join("loads.csv");
+    let mut child = bin()
+        .arg("torques")
+        .arg(&trc)
+        .arg("--csv")
+        .arg(&csv)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    // The reader goes away before the first line (`| head -0`).
+    drop(child.stdout.take());
+    let out = child.wait_with_output().expect("wait");
+    assert_eq!(out.status.code(), Some(141), "{}", stderr(&out));
+    assert!(stderr(&out).is_empty(), "quiet: {}", stderr(&out));
+    assert_eq!(
+        std::fs::read_to_string(&csv)
+            .expect("csv written")
+            .lines()
+            .count(),
+        176
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
