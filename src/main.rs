@@ -89,7 +89,7 @@ fn run() -> Result<cli::Status> {
         #[cfg(feature = "gui")]
         Some(Command::Render(a)) => cli::render::render(&a),
         Some(Command::FitEffort(a)) => cli::fit_effort::fit_effort(&a),
-        Some(Command::Evaluate(a)) => cli::evaluate::evaluate(&a),
+        Some(Command::Evaluate(a)) => cli::evaluate::evaluate_cmd(&a),
         #[cfg(feature = "derive")]
         Some(Command::DeriveAsset(a)) => cli::derive_asset::derive(&a),
     }

@@ -470,3 +470,114 @@ fn a_closed_pipe_ends_quietly_after_the_files_are_written() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// An EMG file of one trial (`t01`, subject s01) at `azimuth`, with `value` % MVC.
+fn emg_file(dir: &Path, azimuth: f64, value: &str) -> PathBuf {
+    let mut text =
+        String::from("trial,subject,azimuth_deg,time_s,20_middle_deltoid\nrest,,,,1.0\n");
+    for k in 0..175 {
+        text.push_str(&format!("t01,s01,{azimuth},{},{value}\n", k as f64 * 0.04));
+    }
+    let p = dir.join(format!("emg_{azimuth}_{}.csv", value.replace('-', "m")));
+    std::fs::write(&p, text).expect("write");
+    p
+}
+
+fn trials_file(dir: &Path, load: &str) -> PathBuf {
+    let p = dir.join(format!("trials_{}.csv", load.replace('%', "pct")));
+    std::fs::write(
+        &p,
+        format!("trial,subject,azimuth,elevation,distance,load\nt01,male-mean,0,35,85,{load}\n"),
+    )
+    .expect("write");
+    p
+}
+
+#[test]
+fn evaluate_refuses_emg_of_another_azimuth_and_implausible_emg() {
+    let dir = tmpdir("evaluate");
+    let trials = trials_file(&dir, "25%");
+    let run = |emg: &Path, trials: &Path| {
+        bin()
+            .arg("evaluate")
+            .arg("--emg")
+            .arg(emg)
+            .arg("--trials")
+            .arg(trials)
+            .output()
+            .expect("runs")
+    };
+    let out = run(&emg_file(&dir, 45.0, "20"), &trials);
+    assert_eq!(out.status.code(), Some(2), "{}", stdout(&out));
+    assert!(stderr(&out).contains("azimuth 45°"), "{}", stderr(&out));
+    for bad in ["-50", "1e308"] {
+        let out = run(&emg_file(&dir, 0.0, bad), &trials);
+        assert_eq!(out.status.code(), Some(2), "{bad}: {}", stdout(&out));
+        assert!(stderr(&out).contains("% MVC"), "{}", stderr(&out));
+    }
+    let ok = run(&emg_file(&dir, 0.0, "20"), &trials);
+    assert!(ok.status.success(), "{}", stderr(&ok));
+    // A trial whose every frame fails is left out with a warning, not compared.
+    let heavy = trials_file(&dir, "1000%");
+    let out = bin()
+        .arg("evaluate")
+        .arg("--emg")
+        .arg(emg_file(&dir, 0.0, "20"))
+        .arg("--trials")
+        .arg(&heavy)
+        .arg("--allow-implausible")
+        .output()
+        .expect("runs");
+    assert_ne!(out.status.code(), Some(0), "{}", stdout(&out));
+    assert!(stderr(&out).contains("left out"), "{}", stderr(&out));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn fit_effort_refuses_constant_and_implausible_ratings() {
+    let dir = tmpdir("ratings");
+    let write = |name: &str, rows: &[(f64, f64)]| {
+        let mut t = String::from("subject,trial,effort,tau_n,stature_m\n");
+        for (k, (e, s)) in rows.iter().enumerate() {
+            t.push_str(&format!("s01,t{k},{e},{},{s}\n", 0.1 + 0.05 * k as f64));
+        }
+        let p = dir.join(name);
+        std::fs::write(&p, t).expect("write");
+        p
+    };
+    let fit = |p: &Path| bin().arg("fit-effort").arg(p).output().expect("runs");
+    let constant = fit(&write("constant.csv", &[(3.0, 1.75); 6]));
+    assert_eq!(constant.status.code(), Some(2), "{}", stdout(&constant));
+    assert!(
+        stderr(&constant).contains("differ"),
+        "{}",
+        stderr(&constant)
+    );
+    let rows = [
+        (-3.0, 1.75),
+        (2.0, 1.75),
+        (4.0, 1.75),
+        (25.0, 1.75),
+        (5.0, 1.75),
+        (6.0, 1.75),
+    ];
+    let out = fit(&write("borg.csv", &rows));
+    assert_eq!(out.status.code(), Some(2), "{}", stdout(&out));
+    assert!(
+        stderr(&out).contains("Borg CR-10 scale"),
+        "{}",
+        stderr(&out)
+    );
+    let rows = [
+        (1.0, -1.75),
+        (2.0, 1.75),
+        (4.0, 1.75),
+        (3.0, 1.75),
+        (5.0, 1.75),
+        (6.0, 1.75),
+    ];
+    let out = fit(&write("stature.csv", &rows));
+    assert_eq!(out.status.code(), Some(2), "{}", stdout(&out));
+    assert!(stderr(&out).contains("stature_m -1.75"), "{}", stderr(&out));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -10,10 +10,20 @@ use clap::Args;
 pub struct FitEffortArgs {
     /// Ratings CSV (see `shoulderlab::effort` docs for the layout).
     pub ratings: PathBuf,
+    /// Let ratings outside 0–10 (CR-10's "above 10") and implausible subject columns through.
+    #[arg(long)]
+    pub allow_implausible: bool,
 }
 
 pub fn fit_effort(a: &FitEffortArgs) -> Result<super::Status> {
     let table = shoulderlab::effort::read_ratings_csv(&a.ratings)?;
+    let found = table.implausible();
+    if !a.allow_implausible && !found.is_empty() {
+        anyhow::bail!(
+            "{}; pass --allow-implausible to use it anyway",
+            found.join("; ")
+        );
+    }
     let report = shoulderlab::effort::fit_effort(&table).to_string();
     super::say!(super::Console::stdout(), "{}", report.trim_end())?;
     Ok(super::Status::Done)

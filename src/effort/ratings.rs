@@ -6,7 +6,7 @@
 
 use std::fmt;
 
-use super::equations::{EQ8_AZIMUTH_CENTRE_DEG, EQ8_ELEVATION_CENTRE_CM};
+use super::equations::{BORG_MAX, BORG_MIN, EQ8_AZIMUTH_CENTRE_DEG, EQ8_ELEVATION_CENTRE_CM};
 use super::error::{EffortError, FitError};
 
 /// One predictor column of a ratings table.
@@ -68,6 +68,12 @@ impl RatingsTable {
         if effort.iter().any(|v| !v.is_finite()) {
             return Err(bad("an effort rating is not a finite number".into()));
         }
+        if effort.iter().all(|v| *v == effort[0]) {
+            return Err(bad(format!(
+                "every effort rating is {}: a fit needs ratings that differ (r² is undefined)",
+                effort[0]
+            )));
+        }
         if let Some(s) = &subject {
             if s.len() != n {
                 return Err(bad(format!(
@@ -100,6 +106,42 @@ impl RatingsTable {
             subject,
             columns,
         })
+    }
+
+    /// What is implausible in the table (issue 16), one sentence each: ratings outside the
+    /// Borg CR-10 scale 0–10 (the scale's "above 10", an absolute maximum beyond the strongest
+    /// effort ever felt, is let through by `--allow-implausible` only), and the subject columns
+    /// `stature_m` outside 1.0–2.5 m, `strength_nm` outside 5–300 N·m, `mass_kg` outside
+    /// 25–250 kg (the presets' ranges widened; **Decision**, DECISIONS-hostile.md).
+    pub fn implausible(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        let first_outside = |values: &[f64], lo: f64, hi: f64| {
+            values
+                .iter()
+                .position(|v| !(lo..=hi).contains(v))
+                .map(|k| (k, values[k]))
+        };
+        if let Some((k, v)) = first_outside(&self.effort, BORG_MIN, BORG_MAX) {
+            out.push(format!(
+                "{}: rated trial {}: effort {v} is outside the Borg CR-10 scale (0–10)",
+                self.source,
+                k + 1
+            ));
+        }
+        for (name, lo, hi, unit) in [
+            ("stature_m", 1.0, 2.5, "m"),
+            ("strength_nm", 5.0, 300.0, "N·m"),
+            ("mass_kg", 25.0, 250.0, "kg"),
+        ] {
+            if let Some((k, v)) = self.column(name).and_then(|c| first_outside(c, lo, hi)) {
+                out.push(format!(
+                    "{}: rated trial {}: {name} {v} is outside {lo}–{hi} {unit}",
+                    self.source,
+                    k + 1
+                ));
+            }
+        }
+        out
     }
 
     /// Number of rated trials.

@@ -10,7 +10,7 @@
 //! existing file unless asked to).
 //!
 //! # Schema (version [`SCHEMA_VERSION`])
-//! The JSON documents carry `"schema": 1`; the CSV tables keep their header on the first line
+//! The JSON documents carry `"schema": 2`; the CSV tables keep their header on the first line
 //! (spreadsheets and `pandas.read_csv` read them as they are) and follow the same version of
 //! this documentation. Numbers are written with Rust's shortest round-trip formatting, so two
 //! runs give byte-identical files. Element columns are named `NN_snake_name` (Appendix F number
@@ -20,13 +20,23 @@
 //! |---|---|---|---|
 //! | frames CSV ([`frames_csv`]; `run --out`: `frames.csv`, app: `shoulderlab_frames.csv`) | `run`, app, browser | one per frame | `time_s, phase, status, relative_residual, shoulder_torque_nm, static_shoulder_torque_nm, shoulder_mx_nm, shoulder_my_nm, shoulder_mz_nm, elbow_flexion_torque_nm`, `force_n_NN_name` × 38, `nmfp_pct_NN_name` × 38, `gh/ac/sc_contact_x/y/z_n`, `scapulothoracic_superior_n, scapulothoracic_inferior_n`, `stability_c1_n` … `c8`, `gh_compression_n, gh_superior_shear_n, gh_anterior_shear_n, infeasible_rows` |
 //! | forces STO ([`forces_sto`]; `forces.sto`) | `run`, app, browser | one per frame | OpenSim storage: `time` and the 38 element forces [N] |
-//! | summary JSON ([`summary_json`]; `summary.json`) | `run`, app, browser | one document | `schema`, `scenario` (every field of [`Scenario`](crate::scenario::Scenario)), `command` (the `shoulderlab run` arguments, or null for an edited subject), `frames`, `summary` ([`crate::pipeline::TrialSummary`]), `elements` (number, name, fmax_n, peak_nmfp, hold_nmfp) |
-//! | summary CSV ([`summary_csv`]; `summary.csv`) | `run` | one per element | `element, name, fmax_n, peak_nmfp, hold_nmfp` |
-//! | torques CSV ([`torques_csv`]) | `torques --csv` | one per frame | `time_s`, shoulder force and moment (lab), resultant shoulder torque dynamic and static, elbow flexion torque dynamic and static, elbow and wrist force (lab) |
+//! | summary JSON ([`summary_json`]; `summary.json`) | `run`, app, browser | one document | `schema`, `scenario` (every field of [`Scenario`](crate::scenario::Scenario)), `command` (the `shoulderlab run` arguments, or null for an edited subject), `frames`, `status`, `unsolved` (null, or frames, which, rows, advice, message), `summary` ([`crate::pipeline::TrialSummary`]; the static torque summary under `static`), `elements` (number, name, fmax_n, peak_nmfp, hold_nmfp, status) |
+//! | summary CSV ([`summary_csv`]; `summary.csv`) | `run` | one per element | `element, name, fmax_n, peak_nmfp, hold_nmfp, status` |
+//! | torques CSV ([`torques_csv`]) | `torques --csv` | one per frame | `time_s`, shoulder force and moment (lab), resultant shoulder torque dynamic and static, elbow flexion torque dynamic and static, elbow and wrist force (lab), `status` |
 //! | study table ([`study_header`], [`study_row`]) | `study` | one per trial | condition, normalised torques, effort, frames not solved, residual, peak and hold nMFP per element ([`study`] module docs) |
 //! | system CSV ([`system_csv`]; `system_frameN.csv`) | `run --dump-system N` | one per equilibrium row, then `lower`, `upper` | `row, rhs`, one column per unknown |
 //! | pose report ([`pose::PoseReport`]) | `pose --json` | one document | scale, rhythm, bone angles, segment frames, per element length, wrap state and moment arms |
 //! | SVG drawing ([`svg::draw`]) | `pose --svg` | — | front, side and top views |
+//!
+//! # Failures are never values
+//! A frame that is not solved keeps its `status` (frames CSV) and has empty cells where forces,
+//! nMFP and contact forces would be; a summary value that no solved frame gives is an empty
+//! cell with a `status` column (`ok`, `no frame solved`, `hold window not solved`) in the
+//! summary CSV and `null` with a `status` in the JSON (`"status"` of the trial, `"unsolved"`:
+//! frames, which, rows, advice); the .sto leaves unsolved frames out; the torques CSV has a
+//! `status` column (`ok`, `not finite`). No table or document holds NaN or inf. The command
+//! line's exit status is 1 when a run finished with unsolved frames (0 all solved, 2 error,
+//! 141 standard output closed; `cli/mod.rs` and the README).
 //!
 //! Units are in the column names (`_n`, `_nm`, `_s`, `_pct`); nMFP columns of the study and
 //! summary are fractions of F_max, those of the frames CSV percent.
@@ -46,5 +56,6 @@ pub use torques::torques_csv;
 pub use trial::{forces_sto, frames_csv, summary_csv, summary_json, trial_files, TrialFile};
 pub use write::{WriteError, Writer};
 
-/// The version of every table and document this module writes (module docs).
-pub const SCHEMA_VERSION: u32 = 1;
+/// The version of every table and document this module writes (module docs). 2 (issue 16):
+/// `status` columns and fields, empty cells and nulls for failures, the JSON key `static`.
+pub const SCHEMA_VERSION: u32 = 2;
