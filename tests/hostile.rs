@@ -581,3 +581,120 @@ fn fit_effort_refuses_constant_and_implausible_ratings() {
     assert!(stderr(&out).contains("stature_m -1.75"), "{}", stderr(&out));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+// ---- item 5: readers for real files -------------------------------------------------------
+
+/// `ok.trc` rewritten: header values separated by double tabs, NumFrames as `175.0`, and an
+/// extra marker `LFHD` (not in the landmark map) missing in its first three frames.
+fn lab_trc(dir: &Path) -> PathBuf {
+    let trc = reach_trc(dir);
+    let text = std::fs::read_to_string(&trc).expect("trc");
+    let mut out = Vec::new();
+    for (i, line) in text.lines().enumerate() {
+        match i {
+            2 => {
+                let v: Vec<&str> = line.split('\t').collect();
+                let m: usize = v[3].parse().expect("markers");
+                let mut v: Vec<String> = v.iter().map(|s| s.to_string()).collect();
+                v[2] = format!("{}.0", v[2]);
+                v[3] = (m + 1).to_string();
+                out.push(v.join("\t\t"));
+            }
+            3 => out.push(format!("{}\tLFHD\t\t", line.trim_end_matches('\t'))),
+            4 => {
+                let n = line.matches('X').count() + 1;
+                out.push(format!("{}\tX{n}\tY{n}\tZ{n}", line.trim_end_matches('\t')));
+            }
+            _ if i >= 5 && !line.trim().is_empty() => {
+                let frame: usize = line
+                    .split('\t')
+                    .next()
+                    .and_then(|f| f.parse().ok())
+                    .unwrap_or(0);
+                let extra = if frame <= 3 {
+                    "\t\t\t".to_string()
+                } else {
+                    "\t0.1\t0.2\t1.6".to_string()
+                };
+                out.push(format!("{line}{extra}"));
+            }
+            _ => out.push(line.to_string()),
+        }
+    }
+    let p = dir.join("lab.trc");
+    std::fs::write(&p, out.join("\n") + "\n").expect("write");
+    p
+}
+
+#[test]
+fn a_lab_trc_with_double_tabs_a_decimal_count_and_a_gap_in_an_unused_marker_is_read() {
+    let dir = tmpdir("lab-trc");
+    let trc = lab_trc(&dir);
+    let out = bin().arg("torques").arg(&trc).output().expect("runs");
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(
+        stdout(&out).contains("175 frames at 25 Hz"),
+        "{}",
+        stdout(&out)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn unknown_landmark_keys_are_refused_with_the_known_ones() {
+    let dir = tmpdir("landmarks");
+    let trc = reach_trc(&dir);
+    let toml = dir.join("map.toml");
+    std::fs::write(&toml, "[landmarks]\nSHOULDER = \"RSHO\"\nIJ = \"CLAV\"\n").expect("write");
+    let out = bin()
+        .arg("torques")
+        .arg(&trc)
+        .arg("--landmarks")
+        .arg(&toml)
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2));
+    let err = stderr(&out);
+    assert!(
+        err.contains("SHOULDER") && err.contains("AC") && err.contains("grip"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn messages_give_each_cause_once_and_hint_at_the_unit() {
+    let out = bin()
+        .args(["torques", "/nonexistent/motion.trc"])
+        .output()
+        .expect("runs");
+    let err = stderr(&out);
+    assert_eq!(err.matches("os error 2").count(), 1, "{err}");
+    // A file in metres declared as millimetres: the joint centres nearly coincide.
+    let dir = tmpdir("units");
+    let trc = reach_trc(&dir);
+    let text = std::fs::read_to_string(&trc).expect("trc");
+    let lines: Vec<&str> = text.lines().collect();
+    let names: Vec<&str> = lines[3]
+        .split('\t')
+        .skip(2)
+        .filter(|n| !n.is_empty())
+        .collect();
+    let mut csv = String::from("# units=mm\ntime");
+    for n in &names {
+        csv.push_str(&format!(",{n}_x,{n}_y,{n}_z"));
+    }
+    csv.push('\n');
+    for l in lines.iter().skip(5).filter(|l| !l.trim().is_empty()) {
+        csv.push_str(&l.split('\t').skip(1).collect::<Vec<_>>().join(","));
+        csv.push('\n');
+    }
+    let wrong = dir.join("wrong_unit.csv");
+    std::fs::write(&wrong, csv).expect("write");
+    let out = bin().arg("torques").arg(&wrong).output().expect("runs");
+    assert_eq!(out.status.code(), Some(2));
+    let err = stderr(&out);
+    assert!(err.contains("1000×") && err.contains("units"), "{err}");
+    assert!(!err.contains("e-5 m"), "engineering notation: {err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -58,10 +58,17 @@ pub fn study(a: &StudyArgs) -> Result<super::Status> {
         )
         .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
-    let mut out = study_header().join(",");
+    let header = study_header();
+    let unsolved_col = header.iter().position(|h| h == "infeasible_frames");
+    let mut unsolved = 0usize;
+    let mut out = header.join(",");
     out.push('\n');
     let started = std::time::Instant::now();
     for row in dissertation_study(&subjects, &a.theta, solver, &|| bar.inc(1))? {
+        unsolved += unsolved_col
+            .and_then(|c| row.get(c))
+            .and_then(|v| v.parse::<usize>().ok())
+            .unwrap_or(0);
         out.push_str(&row.join(","));
         out.push('\n');
     }
@@ -73,5 +80,8 @@ pub fn study(a: &StudyArgs) -> Result<super::Status> {
         started.elapsed().as_secs_f64(),
         a.out.display()
     )?;
-    Ok(super::Status::Done)
+    if unsolved > 0 {
+        eprintln!("warning: {unsolved} frames not solved over the grid (column infeasible_frames)");
+    }
+    Ok(super::Status::unsolved(unsolved))
 }

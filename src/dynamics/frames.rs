@@ -90,7 +90,12 @@ pub(super) fn long_axes(lm: &ArmLandmarks, source: &str) -> Result<LongAxes, Dyn
                     source,
                     i,
                     seg.name(),
-                    format!("`{pn}` and `{dn}` coincide ({len:e} m apart)"),
+                    format!(
+                        "`{pn}` and `{dn}` coincide ({} m apart); if the file's length unit \
+                         is wrong (millimetres declared or taken as metres), every length is \
+                         1000× too small: check the TRC `Units` or the CSV `# units=` line",
+                        crate::math::eng(len)
+                    ),
                 ));
             }
             sum_len[k] += len;

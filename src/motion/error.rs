@@ -378,8 +378,10 @@ pub enum C3dError {
 pub enum FilterError {
     /// The cut-off is not inside (0, f_s / 2).
     #[error(
-        "cut-off {cutoff_hz} Hz must be positive and below half the sample rate \
-         ({sample_rate_hz} Hz / 2); lower the cut-off"
+        "the low-pass filter's cut-off {cutoff_hz} Hz must be positive and below half the \
+         sample rate ({sample_rate_hz} Hz / 2): the motion is sampled too slowly for it; \
+         record or resample at more than twice the cut-off (library: \
+         `DynamicsOptions::cutoff_hz`)"
     )]
     InvalidCutoff {
         /// Requested cut-off \[Hz\].

@@ -151,7 +151,7 @@ pub fn fill_gaps_of(
             if len > max_gap_frames {
                 return Err(gap(format!(
                     "longer than the {max_gap_frames} frame(s) allowed for interpolation; fill \
-                     it in the capture software or allow longer gaps"
+                     it in the capture software or allow longer gaps (--max-gap N)"
                 )));
             }
             plan.push((name.to_string(), start, len));

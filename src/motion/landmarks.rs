@@ -106,6 +106,27 @@ impl LandmarkMap {
             message: format!("{e}; expected `[landmarks]` with entries like `IJ = \"CLAV\"`"),
         })?;
         let mut map = Self::default();
+        let unknown: Vec<&String> = cfg
+            .landmarks
+            .keys()
+            .filter(|k| !DEFAULT_LANDMARKS.iter().any(|(l, _)| l == k))
+            .collect();
+        if !unknown.is_empty() {
+            let known: Vec<&str> = DEFAULT_LANDMARKS.iter().map(|(l, _)| *l).collect();
+            return Err(MotionError::Config {
+                file: source.to_string(),
+                message: format!(
+                    "unknown landmark{} {}: the model's landmarks are {} (names are case-sensitive)",
+                    if unknown.len() > 1 { "s" } else { "" },
+                    unknown
+                        .iter()
+                        .map(|k| format!("`{k}`"))
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                    known.join(", ")
+                ),
+            });
+        }
         for (landmark, v) in cfg.landmarks {
             let names = match v {
                 OneOrMany::One(s) => vec![s],

@@ -68,6 +68,53 @@ pub fn load_motion_file(
     load_motion_bytes(&name, &read_bytes(path)?, map, max_gap_frames)
 }
 
+/// Fill the gaps of the markers the landmark map uses, and only those (a gap in a marker the
+/// calculation never reads is not an error): strictly for the markers of the required
+/// landmarks (directly, or the two a midpoint is made of); for the optional landmarks'
+/// markers where it can be done (a marker left with a gap is left out of the motion by
+/// [`to_motion`]).
+fn fill_used_gaps(
+    data: &mut MarkerData,
+    map: &LandmarkMap,
+    max_gap_frames: usize,
+) -> Result<GapReport, MotionError> {
+    let mut required: Vec<String> = Vec::new();
+    for r in REQUIRED_ARM_LANDMARKS {
+        match map.find_marker(r, data) {
+            Some(m) => required.push(m.to_string()),
+            None => {
+                for (landmark, a, b) in landmarks::MIDPOINT_LANDMARKS {
+                    if *landmark == r {
+                        required.extend(
+                            [a, b]
+                                .iter()
+                                .filter_map(|l| map.find_marker(l, data))
+                                .map(str::to_string),
+                        );
+                    }
+                }
+            }
+        }
+    }
+    required.sort();
+    required.dedup();
+    let names: Vec<&str> = required.iter().map(String::as_str).collect();
+    let mut report = gaps::fill_gaps_of(data, &names, max_gap_frames)?;
+    let optional: Vec<String> = map
+        .candidates
+        .keys()
+        .filter_map(|l| map.find_marker(l, data))
+        .map(str::to_string)
+        .filter(|m| !required.contains(m))
+        .collect();
+    for m in optional {
+        if let Ok(r) = gaps::fill_gaps_of(data, &[m.as_str()], max_gap_frames) {
+            report.filled.extend(r.filled);
+        }
+    }
+    Ok(report)
+}
+
 /// The motion file type from a file name's extension (`trc`, `c3d` or `csv`, any case).
 fn motion_file_kind(name: &str) -> Result<&'static str, MotionError> {
     let ext = std::path::Path::new(name)
@@ -99,11 +146,20 @@ pub fn load_motion_bytes(
         "c3d" => (c3d::parse_c3d_bytes(bytes, name)?, None),
         _ => {
             let c = csv::parse_csv_bytes(bytes, name)?;
-            let note = format!("length unit {:?} ({:?})", c.unit, c.unit_source);
+            let unit = match c.unit {
+                LengthUnit::M => "m",
+                LengthUnit::Cm => "cm",
+                LengthUnit::Mm => "mm",
+            };
+            let how = match c.unit_source {
+                csv::UnitSource::Declared => "declared by `# units=`",
+                csv::UnitSource::Detected => "detected from the coordinates' size",
+            };
+            let note = format!("length unit {unit} ({how})");
             (c.data, Some(note))
         }
     };
-    let gaps = fill_gaps(&mut data, max_gap_frames)?;
+    let gaps = fill_used_gaps(&mut data, map, max_gap_frames)?;
     let motion = to_motion(&data, map, &REQUIRED_ARM_LANDMARKS)?;
     Ok(LoadedMotion {
         motion,

@@ -12,7 +12,8 @@
 //! 1  0.000  x  y  z  x  y  z  …
 //! ```
 //! The header keys may come in any order; `DataRate`, `NumFrames`, `NumMarkers` and `Units`
-//! (`mm`, `cm` or `m`) are required. A missing sample is three empty fields. Every row must have
+//! (`mm`, `cm` or `m`) are required. The values may be separated by double tabs (as some labs'
+//! OpenSim files have them) and a value may be empty; counts may be written `175.0`. A missing sample is three empty fields. Every row must have
 //! `Frame#`, `Time` and three fields per marker (a shorter row is refused as truncated; empty
 //! fields after the last marker are allowed), and the number of rows must equal `NumFrames`.
 //! The `Frame#` column is not interpreted; times come from the `Time` column and must increase
@@ -45,72 +46,149 @@ pub fn parse_trc_bytes(bytes: &[u8], source: &str) -> Result<MarkerData, MotionE
 
 /// Parses TRC text; `source` names the file in messages.
 pub fn parse_trc(text: &str, source: &str) -> Result<MarkerData, MotionError> {
-    let file = source;
-    let format_err = |line: usize, message: String| MotionError::Format {
-        file: file.to_string(),
-        line,
-        message,
-    };
     let mut lines = text
         .split('\n')
         .map(|l| l.strip_suffix('\r').unwrap_or(l))
         .enumerate()
         .map(|(i, l)| (i + 1, l));
-    let total_lines = text.split('\n').count();
+    let header = parse_header(&mut lines, source, text.split('\n').count())?;
+    let rows = parse_rows(lines, &header, source)?;
+    check_times(source, &rows.times_s, |i| {
+        format!("line {} (frame {})", rows.lines[i], i + 1)
+    })?;
+    let data = MarkerData {
+        source: source.to_string(),
+        sample_rate_hz: header.rate_hz,
+        times_s: rows.times_s,
+        markers: header
+            .names
+            .into_iter()
+            .zip(rows.tracks)
+            .collect::<BTreeMap<_, _>>(),
+    };
+    data.validate()?;
+    Ok(data)
+}
+
+/// What the five header lines of a TRC file say.
+struct Header {
+    rate_hz: f64,
+    num_frames: usize,
+    metres_per_unit: f64,
+    names: Vec<String>,
+    /// Line of the header values (for messages).
+    values_line: usize,
+    /// Line of the coordinate names (the last header line).
+    last_line: usize,
+}
+
+/// The data rows read: times, their lines, and one track per marker.
+struct Rows {
+    times_s: Vec<f64>,
+    lines: Vec<usize>,
+    tracks: Vec<Vec<Option<Vec3>>>,
+}
+
+fn format_err(file: &str, line: usize, message: String) -> MotionError {
+    MotionError::Format {
+        file: file.to_string(),
+        line,
+        message,
+    }
+}
+
+/// The header keys of line 2 paired with the values of line 3. Labs and OpenSim write the
+/// values separated by one tab or by two (`100.0<TAB><TAB>100.0`), and may leave a cell empty:
+/// where as many non-empty values as keys are given they pair in order (any tabbing);
+/// otherwise by column (empty cells).
+fn header_pairs<'a>(keys_line: &'a str, values_line: &'a str) -> Vec<(&'a str, &'a str)> {
+    let keys: Vec<(usize, &str)> = keys_line
+        .split('\t')
+        .map(str::trim)
+        .enumerate()
+        .filter(|(_, k)| !k.is_empty())
+        .collect();
+    let raw: Vec<&str> = values_line.split('\t').map(str::trim).collect();
+    let filled: Vec<&str> = raw.iter().copied().filter(|v| !v.is_empty()).collect();
+    if filled.len() == keys.len() {
+        keys.iter().map(|(_, k)| *k).zip(filled).collect()
+    } else {
+        keys.iter()
+            .map(|&(col, k)| (k, raw.get(col).copied().unwrap_or("")))
+            .collect()
+    }
+}
+
+/// A count (NumFrames, NumMarkers): an integer, also written as `175.0`.
+fn parse_count(text: &str) -> Option<usize> {
+    if let Ok(n) = text.parse::<usize>() {
+        return Some(n);
+    }
+    let v: f64 = text.parse().ok()?;
+    (v.is_finite() && v >= 0.0 && v.fract() == 0.0 && v <= u32::MAX as f64).then_some(v as usize)
+}
+
+/// Lines 1–5: PathFileType, the header keys and values, the marker names, the coordinate names.
+fn parse_header<'a>(
+    lines: &mut impl Iterator<Item = (usize, &'a str)>,
+    file: &str,
+    total_lines: usize,
+) -> Result<Header, MotionError> {
     let mut next_header = |what: &str| {
-        lines.next().ok_or_else(|| MotionError::Format {
-            file: file.to_string(),
-            line: total_lines,
-            message: format!("the file ends before the {what} line; the file is truncated"),
+        lines.next().ok_or_else(|| {
+            format_err(
+                file,
+                total_lines,
+                format!("the file ends before the {what} line; the file is truncated"),
+            )
         })
     };
-
-    // Line 1: PathFileType.
     let (n1, l1) = next_header("PathFileType")?;
     if !l1.trim_start().starts_with("PathFileType") {
         return Err(format_err(
+            file,
             n1,
             "not a TRC file: the first line must start with `PathFileType` \
              (e.g. `PathFileType\t4\t(X/Y/Z)\ttrial.trc`)"
                 .to_string(),
         ));
     }
-
-    // Lines 2–3: header keys and their values.
     let (n2, l2) = next_header("header keys (DataRate CameraRate NumFrames …)")?;
     let (n3, l3) = next_header("header values")?;
-    let keys: Vec<&str> = l2.split('\t').map(str::trim).collect();
-    let values: Vec<&str> = l3.split('\t').map(str::trim).collect();
+    let pairs = header_pairs(l2, l3);
     let value_of = |key: &str| -> Result<(usize, &str), MotionError> {
-        let col = keys.iter().position(|k| *k == key).ok_or_else(|| {
-            format_err(
+        let Some(col) = pairs.iter().position(|(k, _)| *k == key) else {
+            return Err(format_err(
+                file,
                 n2,
                 format!(
                     "header key `{key}` is missing; line {n2} must list DataRate, CameraRate, \
                      NumFrames, NumMarkers, Units, OrigDataRate, OrigDataStartFrame, \
                      OrigNumFrames"
                 ),
-            )
-        })?;
-        match values.get(col) {
-            Some(v) if !v.is_empty() => Ok((col + 1, *v)),
-            _ => Err(format_err(
+            ));
+        };
+        match pairs[col].1 {
+            "" => Err(format_err(
+                file,
                 n3,
                 format!("no value for `{key}` (column {}) under line {n2}", col + 1),
             )),
+            v => Ok((col + 1, v)),
         }
     };
     let (col, text) = value_of("DataRate")?;
-    let rate = parse_number(file, n3, col, || "DataRate".to_string(), text)?;
-    if !(rate.is_finite() && rate > 0.0) {
+    let rate_hz = parse_number(file, n3, col, || "DataRate".to_string(), text)?;
+    if !(rate_hz.is_finite() && rate_hz > 0.0) {
         return Err(format_err(
+            file,
             n3,
             format!("DataRate `{text}` must be a positive number of frames per second"),
         ));
     }
     let count = |key: &str| -> Result<usize, MotionError> {
         let (col, text) = value_of(key)?;
-        text.parse::<usize>().map_err(|_| MotionError::Number {
+        parse_count(text).ok_or_else(|| MotionError::Number {
             file: file.to_string(),
             line: n3,
             column: col,
@@ -127,13 +205,39 @@ pub fn parse_trc(text: &str, source: &str) -> Result<MarkerData, MotionError> {
             "line {n3}: Units `{unit_text}` is not one of mm, cm, m; set the Units field"
         ),
     })?;
-    let metres_per_unit = unit.to_metres();
-
-    // Line 4: marker names.
     let (n4, l4) = next_header("marker names (Frame# Time …)")?;
+    let names = marker_names(file, n4, l4, num_markers)?;
+    // Line 5: X1 Y1 Z1 … (not interpreted beyond its presence).
+    let (n5, l5) = next_header("coordinate names (X1 Y1 Z1 …)")?;
+    if num_markers > 0 && !l5.contains("X1") {
+        return Err(format_err(
+            file,
+            n5,
+            "expected the coordinate-name line `\t\tX1\tY1\tZ1\tX2…` after the marker names"
+                .to_string(),
+        ));
+    }
+    Ok(Header {
+        rate_hz,
+        num_frames,
+        metres_per_unit: unit.to_metres(),
+        names,
+        values_line: n3,
+        last_line: n5,
+    })
+}
+
+/// Line 4: `Frame#`, `Time` and the marker names, as many as NumMarkers, none twice.
+fn marker_names(
+    file: &str,
+    n4: usize,
+    l4: &str,
+    num_markers: usize,
+) -> Result<Vec<String>, MotionError> {
     let fields4: Vec<&str> = l4.split('\t').map(str::trim).collect();
     if fields4.first() != Some(&"Frame#") {
         return Err(format_err(
+            file,
             n4,
             "the marker-name line must start with `Frame#\tTime`".to_string(),
         ));
@@ -146,6 +250,7 @@ pub fn parse_trc(text: &str, source: &str) -> Result<MarkerData, MotionError> {
         .collect();
     if names.len() != num_markers {
         return Err(format_err(
+            file,
             n4,
             format!(
                 "{} marker names but the header says NumMarkers = {num_markers}; make them agree",
@@ -156,77 +261,52 @@ pub fn parse_trc(text: &str, source: &str) -> Result<MarkerData, MotionError> {
     for (i, n) in names.iter().enumerate() {
         if names[..i].contains(n) {
             return Err(format_err(
+                file,
                 n4,
                 format!("marker name `{n}` appears twice; rename one of them"),
             ));
         }
     }
+    Ok(names)
+}
 
-    // Line 5: X1 Y1 Z1 … (not interpreted beyond its presence).
-    let (n5, l5) = next_header("coordinate names (X1 Y1 Z1 …)")?;
-    if num_markers > 0 && !l5.contains("X1") {
-        return Err(format_err(
-            n5,
-            "expected the coordinate-name line `\t\tX1\tY1\tZ1\tX2…` after the marker names"
-                .to_string(),
-        ));
-    }
-
-    // Data rows.
+/// The data rows: `Frame#`, `Time` and three fields per marker each, NumFrames of them.
+fn parse_rows<'a>(
+    lines: impl Iterator<Item = (usize, &'a str)>,
+    h: &Header,
+    file: &str,
+) -> Result<Rows, MotionError> {
+    let num_markers = h.names.len();
     let expected_fields = 2 + 3 * num_markers;
-    let mut times_s = Vec::new();
-    let mut row_lines = Vec::new();
-    let mut tracks: Vec<Vec<Option<Vec3>>> = vec![Vec::new(); num_markers];
-    let mut last_line = n5;
+    let mut rows = Rows {
+        times_s: Vec::new(),
+        lines: Vec::new(),
+        tracks: vec![Vec::new(); num_markers],
+    };
+    let mut last_line = h.last_line;
     for (n, l) in lines {
         last_line = n;
         if l.trim().is_empty() {
             continue;
         }
-        let frame = times_s.len();
-        if frame >= num_frames {
+        let frame = rows.times_s.len();
+        if frame >= h.num_frames {
             return Err(format_err(
+                file,
                 n,
                 format!(
-                    "more data rows than NumFrames = {num_frames}; fix NumFrames in line {n3} \
-                     or remove the extra rows"
+                    "more data rows than NumFrames = {}; fix NumFrames in line {} or remove \
+                     the extra rows",
+                    h.num_frames, h.values_line
                 ),
             ));
         }
         let fields: Vec<&str> = l.split('\t').collect();
-        if fields.len() < expected_fields {
-            return Err(format_err(
-                n,
-                format!(
-                    "{} fields, expected {expected_fields} (Frame#, Time and 3 per marker); the \
-                     row is incomplete or the file is truncated",
-                    fields.len()
-                ),
-            ));
-        }
-        if let Some(extra) = fields[expected_fields..]
-            .iter()
-            .position(|f| !f.trim().is_empty())
-        {
-            return Err(format_err(
-                n,
-                format!(
-                    "unexpected value in column {} after the last marker; NumMarkers = \
-                     {num_markers}",
-                    expected_fields + extra + 1
-                ),
-            ));
-        }
-        if fields[1].trim().is_empty() {
-            return Err(format_err(
-                n,
-                "the Time field (column 2) is empty; every row needs a time".to_string(),
-            ));
-        }
+        check_row_shape(file, n, &fields, expected_fields, num_markers)?;
         let t = parse_number(file, n, 2, || "Time".to_string(), fields[1])?;
-        times_s.push(t);
-        row_lines.push(n);
-        for (m, name) in names.iter().enumerate() {
+        rows.times_s.push(t);
+        rows.lines.push(n);
+        for (m, name) in h.names.iter().enumerate() {
             let c = 2 + 3 * m;
             let s = parse_sample(
                 file,
@@ -236,33 +316,67 @@ pub fn parse_trc(text: &str, source: &str) -> Result<MarkerData, MotionError> {
                 name,
                 [fields[c], fields[c + 1], fields[c + 2]],
                 ["X", "Y", "Z"],
-                metres_per_unit,
+                h.metres_per_unit,
             )?;
-            tracks[m].push(s);
+            rows.tracks[m].push(s);
         }
     }
-    if times_s.len() < num_frames {
+    if rows.times_s.len() < h.num_frames {
         return Err(format_err(
+            file,
             last_line,
             format!(
-                "the header says NumFrames = {num_frames} but only {} data rows follow; the file \
-                 is truncated",
-                times_s.len()
+                "the header says NumFrames = {} but only {} data rows follow; the file is \
+                 truncated",
+                h.num_frames,
+                rows.times_s.len()
             ),
         ));
     }
-    check_times(file, &times_s, |i| {
-        format!("line {} (frame {})", row_lines[i], i + 1)
-    })?;
+    Ok(rows)
+}
 
-    let data = MarkerData {
-        source: source.to_string(),
-        sample_rate_hz: rate,
-        times_s,
-        markers: names.into_iter().zip(tracks).collect::<BTreeMap<_, _>>(),
-    };
-    data.validate()?;
-    Ok(data)
+/// A data row has at least the expected fields, nothing after the last marker, and a time.
+fn check_row_shape(
+    file: &str,
+    n: usize,
+    fields: &[&str],
+    expected_fields: usize,
+    num_markers: usize,
+) -> Result<(), MotionError> {
+    if fields.len() < expected_fields {
+        return Err(format_err(
+            file,
+            n,
+            format!(
+                "{} fields, expected {expected_fields} (Frame#, Time and 3 per marker); the \
+                 row is incomplete or the file is truncated",
+                fields.len()
+            ),
+        ));
+    }
+    if let Some(extra) = fields[expected_fields..]
+        .iter()
+        .position(|f| !f.trim().is_empty())
+    {
+        return Err(format_err(
+            file,
+            n,
+            format!(
+                "unexpected value in column {} after the last marker; NumMarkers = \
+                 {num_markers}",
+                expected_fields + extra + 1
+            ),
+        ));
+    }
+    if fields[1].trim().is_empty() {
+        return Err(format_err(
+            file,
+            n,
+            "the Time field (column 2) is empty; every row needs a time".to_string(),
+        ));
+    }
+    Ok(())
 }
 
 /// The TRC text for `data` (units m, OpenSim layout); `file_name` goes into the first line.
