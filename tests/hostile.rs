@@ -27,6 +27,9 @@ fn stdout(o: &Output) -> String {
 /// A synthesized forward reach as a TRC file in `dir`.
 fn reach_trc(dir: &Path) -> PathBuf {
     let trc = dir.join("ok.trc");
+    if trc.exists() {
+        return trc;
+    }
     let out = bin()
         .args([
             "reach",
@@ -696,5 +699,79 @@ fn messages_give_each_cause_once_and_hint_at_the_unit() {
     let err = stderr(&out);
     assert!(err.contains("1000×") && err.contains("units"), "{err}");
     assert!(!err.contains("e-5 m"), "engineering notation: {err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+// ---- item 3: plausibility limits ----------------------------------------------------------
+
+#[test]
+fn implausible_inputs_are_refused_unless_allowed() {
+    let dir = tmpdir("implausible");
+    let trc = reach_trc(&dir);
+    let refused = |args: &[&str], what: &str| {
+        let out = bin().args(args).output().expect("runs");
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stdout(&out));
+        let err = stderr(&out);
+        assert!(
+            err.contains(what) && err.contains("--allow-implausible"),
+            "{err}"
+        );
+    };
+    let t = trc.to_str().expect("utf-8");
+    refused(&["torques", t, "--load=1e308kg"], "50 kg");
+    refused(&["run", t, "--load", "500kg"], "50 kg");
+    refused(&["run", t, "--load", "1000%"], "300 % of strength");
+    refused(
+        &[
+            "run",
+            "--azimuth",
+            "0",
+            "--elevation",
+            "35",
+            "--distance",
+            "1",
+        ],
+        "inside the body",
+    );
+    // A 1e9 Hz file with a matching time column.
+    let text = std::fs::read_to_string(&trc).expect("trc");
+    let fast: Vec<String> = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| {
+            let mut c: Vec<String> = l.split('\t').map(str::to_string).collect();
+            if i == 2 {
+                c[0] = "1000000000".into();
+                c[1] = "1000000000".into();
+                c[5] = "1000000000".into();
+            } else if i >= 5 && c.len() > 2 {
+                let frame: f64 = c[0].parse().expect("frame");
+                c[1] = ((frame - 1.0) * 1e-9).to_string();
+            }
+            c.join("\t")
+        })
+        .collect();
+    let fast_trc = dir.join("fast.trc");
+    std::fs::write(&fast_trc, fast.join("\n") + "\n").expect("write");
+    refused(
+        &["torques", fast_trc.to_str().expect("utf-8")],
+        "sample rate",
+    );
+    // 1e308 in a marker the calculation does not use.
+    let lab = lab_trc(&dir);
+    let text = std::fs::read_to_string(&lab).expect("lab");
+    let huge = text.replacen("\t0.1\t0.2\t1.6\n", "\t1e308\t0.2\t1.6\n", 1);
+    let huge_trc = dir.join("huge.trc");
+    std::fs::write(&huge_trc, huge).expect("write");
+    refused(&["torques", huge_trc.to_str().expect("utf-8")], "LFHD");
+    let allowed = bin()
+        .args([
+            "torques",
+            huge_trc.to_str().expect("utf-8"),
+            "--allow-implausible",
+        ])
+        .output()
+        .expect("runs");
+    assert!(allowed.status.success(), "{}", stderr(&allowed));
     let _ = std::fs::remove_dir_all(&dir);
 }

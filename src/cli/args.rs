@@ -157,14 +157,20 @@ pub fn check_plausible(load: Load, distance_pct: Option<f64>, allow: bool) -> Re
     Ok(())
 }
 
-/// Refuse a motion file whose sample rate is implausible unless `allow`.
+/// Refuse a motion file whose sample rate or marker coordinates are implausible unless
+/// `allow`.
 pub fn check_rate(p: &mut Pipeline, allow: bool) -> Result<()> {
     if allow || !matches!(p.trial().source, MotionSource::File { .. }) {
         return Ok(());
     }
     let rate = p.motion()?.sample_rate_hz;
-    if let Some(why) = implausible_rate(rate) {
-        bail!("{why}; pass --allow-implausible to use it anyway");
+    let mut found: Vec<String> = implausible_rate(rate).into_iter().collect();
+    found.extend(p.motion_report()?.implausible.iter().cloned());
+    if !found.is_empty() {
+        bail!(
+            "{}; pass --allow-implausible to use it anyway",
+            found.join("; ")
+        );
     }
     Ok(())
 }

@@ -38,6 +38,10 @@ pub struct ReachArgs {
     /// Overwrite an existing output file.
     #[arg(long)]
     pub force: bool,
+    /// Let a hand load over 50 kg or 300 % of strength and a target closer than 30 % of reach
+    /// through instead of refusing them.
+    #[arg(long)]
+    pub allow_implausible: bool,
 }
 
 pub fn reach(a: &ReachArgs) -> Result<super::Status> {
@@ -52,6 +56,7 @@ pub fn reach(a: &ReachArgs) -> Result<super::Status> {
         ..Scenario::default()
     };
     scenario.validate()?;
+    super::args::check_plausible(a.load, Some(a.distance), a.allow_implausible)?;
     let writer = Writer::new(a.force);
     writer.check(&a.out)?;
     let mut pipeline = scenario.pipeline()?;

@@ -128,7 +128,54 @@ pub(crate) fn frame_at(i: usize) -> String {
     format!("frame {}", i + 1)
 }
 
+/// Farthest a marker may plausibly be from the middle of the others in its frame [m] (a seated
+/// subject's markers are within about 2 m of each other; issue 16).
+pub const PLAUSIBLE_MARKER_SPREAD_M: f64 = 5.0;
+
 impl MarkerData {
+    /// Markers with a sample farther than [`PLAUSIBLE_MARKER_SPREAD_M`] from the per-axis
+    /// median of the frame's markers (a `1e308`, a marker in another unit), one sentence each,
+    /// the first frame of each marker, at most three markers. Every marker is checked, whether
+    /// the calculation uses it or not.
+    pub fn implausible_markers(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        for frame in 0..self.len() {
+            let present: Vec<(&String, Vec3)> = self
+                .markers
+                .iter()
+                .filter_map(|(n, t)| t.get(frame).copied().flatten().map(|p| (n, p)))
+                .collect();
+            if present.len() < 2 {
+                continue;
+            }
+            let median = |axis: usize| {
+                let mut v: Vec<f64> = present.iter().map(|(_, p)| p[axis]).collect();
+                v.sort_by(f64::total_cmp);
+                v[v.len() / 2]
+            };
+            let mid = Vec3::new(median(0), median(1), median(2));
+            for (name, p) in &present {
+                let d = (p - mid).norm();
+                let already = out.iter().any(|(n, _): &(String, String)| n == *name);
+                if !(d <= PLAUSIBLE_MARKER_SPREAD_M) && !already && out.len() < 3 {
+                    out.push((
+                        name.to_string(),
+                        format!(
+                            "{}: marker `{name}`, frame {}: {} m from the other markers (more than {PLAUSIBLE_MARKER_SPREAD_M} m)",
+                            self.source,
+                            frame + 1,
+                            crate::math::eng(d)
+                        ),
+                    ));
+                }
+            }
+            if out.len() >= 3 {
+                break;
+            }
+        }
+        out.into_iter().map(|(_, m)| m).collect()
+    }
+
     /// Number of frames.
     pub fn len(&self) -> usize {
         self.times_s.len()

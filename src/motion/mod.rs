@@ -46,6 +46,9 @@ pub struct LoadedMotion {
     pub gaps: GapReport,
     /// Where the length unit came from (CSV only: declared or detected).
     pub unit_note: Option<String>,
+    /// Markers implausibly far from the others ([`MarkerData::implausible_markers`]; the
+    /// command line refuses them unless `--allow-implausible`).
+    pub implausible: Vec<String>,
 }
 
 /// Landmarks a motion file must give (directly or as midpoints) for the arm's inverse dynamics.
@@ -159,11 +162,13 @@ pub fn load_motion_bytes(
             (c.data, Some(note))
         }
     };
+    let implausible = data.implausible_markers();
     let gaps = fill_used_gaps(&mut data, map, max_gap_frames)?;
     let motion = to_motion(&data, map, &REQUIRED_ARM_LANDMARKS)?;
     Ok(LoadedMotion {
         motion,
         gaps,
         unit_note,
+        implausible,
     })
 }

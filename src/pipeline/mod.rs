@@ -207,6 +207,7 @@ impl Pipeline {
         let mut report = MotionReport {
             gaps: GapReport::default(),
             unit_note: None,
+            implausible: Vec::new(),
             hhc: HhcSource::Given,
             reach: None,
         };
@@ -237,6 +238,7 @@ impl Pipeline {
                 let loaded = load_motion_file(path, &map, *max_gap_frames)?;
                 report.gaps = loaded.gaps;
                 report.unit_note = loaded.unit_note;
+                report.implausible = loaded.implausible;
                 (loaded.motion, None, None, None)
             }
             MotionSource::Motion(m) => (m.clone(), None, None, None),

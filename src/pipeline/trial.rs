@@ -81,6 +81,8 @@ pub struct MotionReport {
     pub gaps: GapReport,
     /// Where the length unit of a CSV file came from.
     pub unit_note: Option<String>,
+    /// Markers of a motion file implausibly far from the others (one sentence each).
+    pub implausible: Vec<String>,
     /// Whether HHC was given or estimated (and from which landmarks).
     pub hhc: HhcSource,
     /// For a synthesized reach: its maximum reach and torso lean.
