@@ -58,12 +58,19 @@ impl ShoulderApp {
                 let text = format!("{n:2} {}", ELEMENT_NAMES[i]);
                 let r = ui
                     .selectable_label(self.selected == Some(n) || self.hovered == Some(n), text)
-                    .on_hover_text(format!(
-                        "{}: {force:.0} N, {:.1} % of capacity now; peak {:.1} %",
-                        ELEMENT_NAMES[i],
-                        nmfp * 100.0,
-                        e.summary.peak_nmfp[i] * 100.0
-                    ));
+                    .on_hover_text({
+                        let peak = e.summary.peak_nmfp[i];
+                        let peak = if peak.is_finite() {
+                            format!("peak {:.1} %", peak * 100.0)
+                        } else {
+                            "no frame solved".to_string()
+                        };
+                        format!(
+                            "{}: {force:.0} N, {:.1} % of capacity now; {peak}",
+                            ELEMENT_NAMES[i],
+                            nmfp * 100.0
+                        )
+                    });
                 if r.hovered() {
                     hovered = Some(n);
                 }

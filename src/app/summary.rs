@@ -40,8 +40,18 @@ impl ShoulderApp {
         });
         match (m.effort_eq7, m.effort_eq8) {
             (Some(a), Some(b)) => {
+                // A failure is never a value: a regression outside the scale is not a rating.
+                let show = |v: f64| {
+                    if crate::effort::within_scale(v) {
+                        format!("{v:.1}")
+                    } else {
+                        "outside the scale".to_string()
+                    }
+                };
                 ui.label(format!(
-                    "predicted effort (Borg CR-10): eq 7 {a:.1}, eq 8 {b:.1}"
+                    "predicted effort (Borg CR-10): eq 7 {}, eq 8 {}",
+                    show(a),
+                    show(b)
                 ));
             }
             _ => {
