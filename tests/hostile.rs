@@ -50,7 +50,7 @@ fn reach_trc(dir: &Path) -> PathBuf {
 
 /// Whether a table or document has a NaN or inf written as a number.
 fn has_non_finite(text: &str) -> bool {
-    text.split(|c: char| c == ',' || c == '\t' || c == '\n' || c == ' ' || c == ':')
+    text.split([',', '\t', '\n', ' ', ':'])
         .map(|c| c.trim().trim_matches('"').to_ascii_lowercase())
         .any(|c| {
             matches!(

@@ -157,7 +157,8 @@ impl MarkerData {
             for (name, p) in &present {
                 let d = (p - mid).norm();
                 let already = out.iter().any(|(n, _): &(String, String)| n == *name);
-                if !(d <= PLAUSIBLE_MARKER_SPREAD_M) && !already && out.len() < 3 {
+                let far = d.is_nan() || d > PLAUSIBLE_MARKER_SPREAD_M;
+                if far && !already && out.len() < 3 {
                     out.push((
                         name.to_string(),
                         format!(

@@ -61,7 +61,7 @@ pub fn explain_unsolved(trial: &Trial, eval: &Evaluation) -> Option<UnsolvedRepo
             }
         }
     }
-    rows.sort_by(|a, b| b.1.cmp(&a.1));
+    rows.sort_by_key(|r| std::cmp::Reverse(r.1));
     rows.truncate(5);
     Some(UnsolvedReport {
         frames: unsolved.len(),
