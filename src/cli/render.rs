@@ -245,10 +245,10 @@ pub fn render(a: &RenderArgs) -> Result<super::Status> {
         camera: Some(scene::OrbitCamera::fit(view, lo, hi, options.aspect)),
         ..options
     };
-    for f in 0..n {
+    for (f, name) in names.iter().enumerate() {
         let scene = scene::build(&src, f, &options)?;
         let image = offscreen.render(&scene, width, height)?;
-        set.add(&names[f], &image.to_png())?;
+        set.add(name, &image.to_png())?;
         bar.inc(1);
     }
     set.commit()?;
