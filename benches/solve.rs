@@ -1,5 +1,5 @@
 //! Benchmark: one frame's muscle force prediction on random 22 × 60 problems shaped like the
-//! shoulder system of MODEL.md §5 (38 cubic-stress muscles with bounds [0, 88·PCSA], 3 fixed-zero
+//! shoulder system of docs/model.md §5 (38 cubic-stress muscles with bounds [0, 88·PCSA], 3 fixed-zero
 //! ligaments, 9 free contact components, 2 scapulothoracic + 8 stability unknowns ≥ 0).
 //! Clarabel (with and without polishing) and the fast solver (cold: these problems are unrelated,
 //! so there is nothing to warm-start from).

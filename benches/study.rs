@@ -1,4 +1,4 @@
-//! Benchmark: the 78-reach study of the dissertation (26 targets × 3 loads, MODEL.md §2.2) for
+//! Benchmark: the 78-reach study of the dissertation (26 targets × 3 loads, docs/model.md §2.2) for
 //! one subject (mean male) at ϑ = 1 — what `shoulderlab study --subjects male-mean` computes,
 //! 13 650 frames, reach synthesis included — on rayon's default thread pool (set
 //! `RAYON_NUM_THREADS=2` for the two-core figure of issue 8; goal ≤ 10 s).

@@ -1,7 +1,7 @@
 //! ShoulderLab: the biomechanical shoulder model of C. R. Dickerson's 2005 dissertation
 //! (University of Michigan), made interactive.
 //!
-//! Data flow (MODEL.md §0), one trial at a time:
+//! Data flow (docs/model.md §0), one trial at a time:
 //! ```text
 //! ModelAsset (assets/model/shoulder.toml) ── Subject::scale_factor ──▶ Model
 //! motion: file (motion::load_motion_file) or synthesized reach (motion::reach) ──▶ Motion
@@ -17,12 +17,12 @@
 //! ```
 //!
 //! Modules: [`math`] (aliases, Euler angles), [`model`] (geometry model), [`motion`] (motion
-//! input, filtering, reach synthesis), [`dynamics`] (external dynamic torque model, MODEL.md §3),
+//! input, filtering, reach synthesis), [`dynamics`] (external dynamic torque model, docs/model.md §3),
 //! [`equilibrium`] (the shoulder's 22 × 60 equilibrium system, its unknown and row layout,
-//! MODEL.md §5.1–§5.4), [`solve`] (the generic convex program and its solvers, MODEL.md §5.5;
+//! docs/model.md §5.1–§5.4), [`solve`] (the generic convex program and its solvers, docs/model.md §5.5;
 //! it knows nothing of muscles), [`pipeline`] (a trial through every stage), [`study`] (batch
-//! tables), [`effort`] (effort regressions eqs 7–8 and fitting, MODEL.md §6), [`analysis`]
-//! (hold window, reach end, on/off concordance, correlation with EMG, MODEL.md §7), [`report`]
+//! tables), [`effort`] (effort regressions eqs 7–8 and fitting, docs/model.md §6), [`analysis`]
+//! (hold window, reach end, on/off concordance, correlation with EMG, docs/model.md §7), [`report`]
 //! and [`svg`] (output), [`scene`] (what to draw: items, camera, colours; CPU only),
 //! [`shaders`] (the WGSL sources) and, with the `gui` feature, `render` (wgpu: pipelines,
 //! offscreen render and readback); in the browser build, `web` (the wasm entry point, `web/`).

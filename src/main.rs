@@ -43,7 +43,7 @@ enum Command {
     Render(Box<cli::render::RenderArgs>),
     /// Fit the dissertation's effort models to a user's rated trials (CSV).
     FitEffort(cli::fit_effort::FitEffortArgs),
-    /// Compare model trials with EMG (MODEL.md §7): on/off concordance and correlations.
+    /// Compare model trials with EMG (docs/model.md §7): on/off concordance and correlations.
     Evaluate(cli::evaluate::EvaluateArgs),
     /// Regenerate the model asset from ../shared/reference (or --reference DIR).
     #[cfg(feature = "derive")]

@@ -78,7 +78,7 @@ pub fn rot_axis(axis: &Vec3, a: f64) -> Rot {
 }
 
 /// Euler angles of the sequence (3, −2, 1) [rad]: α about +z, then β about the new −y, then γ
-/// about the newest +x (dissertation §3.2.1, MODEL.md §4.3). With this sequence a humerus at
+/// about the newest +x (dissertation §3.2.1, docs/model.md §4.3). With this sequence a humerus at
 /// (0, −90°, 0) hangs straight down.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Euler321 {

@@ -1,4 +1,4 @@
-//! Batch studies (MODEL.md §8): every condition of a grid through the pipeline, one row of the
+//! Batch studies (docs/model.md §8): every condition of a grid through the pipeline, one row of the
 //! study table per trial ([`crate::export::study`] has its columns).
 //!
 //! In: subjects, stability multipliers, a solver. Out: the rows, in a fixed order, the same
@@ -10,7 +10,7 @@ use crate::motion::reach::{dissertation_targets, Target, DISSERTATION_LOADS_PCT}
 use crate::pipeline::{Load, Pipeline, PipelineError, Trial};
 use crate::solve::SolverKind;
 
-/// The dissertation's study (MODEL.md §2.2: 26 targets × 3 loads = 78 reaches) for each subject
+/// The dissertation's study (docs/model.md §2.2: 26 targets × 3 loads = 78 reaches) for each subject
 /// and stability multiplier: one [`study_row`] per trial, ordered by subject, target, load, ϑ.
 ///
 /// One pipeline per (subject, target) re-uses its motion, geometry and systems for the loads

@@ -1,4 +1,4 @@
-//! Evaluation methods (MODEL.md §7): hold window, end of reach, on/off, concordance
+//! Evaluation methods (docs/model.md §7): hold window, end of reach, on/off, concordance
 //! (eqs 4.7–4.13), Pearson correlation with composite groups, and the EMG file reader. Every
 //! expected number is worked out by hand in a comment.
 

@@ -86,7 +86,7 @@ fn attachments_on_anatomically_right_bones() {
         let last = e.path.last().map(|p| p.bone);
         assert_eq!((first, last), (Some(o), Some(i)), "element {n} {}", e.name);
     }
-    // Wrapping scheme of MODEL.md §4.5.
+    // Wrapping scheme of docs/model.md §4.5.
     for n in [20, 21, 22] {
         assert_eq!(a.elements[n - 1].wrap.as_deref(), Some("deltoid_head"));
     }
@@ -96,7 +96,7 @@ fn attachments_on_anatomically_right_bones() {
     for n in [10, 11, 12] {
         assert_eq!(a.elements[n - 1].wrap.as_deref(), Some("ribcage"));
     }
-    // The deltoid sphere is larger than the cuff sphere (MODEL.md §4.2).
+    // The deltoid sphere is larger than the cuff sphere (docs/model.md §4.2).
     assert!(a.wraps["deltoid_head"].radius > a.wraps["cuff_head"].radius);
     assert_eq!(a.scapulothoracic.len(), 2);
     assert_eq!(a.ligaments.len(), 3);

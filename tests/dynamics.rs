@@ -1,4 +1,4 @@
-//! Inverse dynamics of the arm (MODEL.md §3): analytic cases, kinematic consistency and bad
+//! Inverse dynamics of the arm (docs/model.md §3): analytic cases, kinematic consistency and bad
 //! input. Tolerances are 1e-9 unless a comment says why not.
 
 use std::collections::BTreeMap;
@@ -180,7 +180,7 @@ fn motionless_trial_dynamic_equals_static() {
 #[test]
 fn arm_rotating_at_constant_omega_in_horizontal_plane() {
     // Elbow bent 90° in the horizontal plane through the shoulder, the whole arm turning about
-    // the vertical through HHC at ω. With the central differences of MODEL.md §2.4 the
+    // the vertical through HHC at ω. With the central differences of docs/model.md §2.4 the
     // discrete centripetal acceleration of a point at radius r is exactly
     // ω_e² r with ω_e² = 2 (1 − cos ωΔt) / Δt², and the discrete angular velocity is
     // sin(ωΔt)/Δt; both are checked exactly on the interior frames (the end frames use
@@ -388,7 +388,7 @@ fn euler_route_refuses_the_gimbal_lock() {
 #[test]
 fn normalisation_by_strength() {
     // A load of 100 % of strength loads the horizontal arm's shoulder to exactly τS, 50 % to
-    // τ_arm + (τS − τ_arm)/2 (MODEL.md §2.2).
+    // τ_arm + (τS − τ_arm)/2 (docs/model.md §2.2).
     for subject in [
         Subject::male_mean(),
         Subject::preset("female-5th").expect("preset"),

@@ -1,4 +1,4 @@
-//! Effort prediction (MODEL.md §6): eqs 7 and 8 against hand-computed values, least-squares
+//! Effort prediction (docs/model.md §6): eqs 7 and 8 against hand-computed values, least-squares
 //! fits and stepwise selection on synthetic ratings, and bad ratings files.
 
 use shoulderlab::effort::{

@@ -103,7 +103,7 @@ fn rhythm_stays_physiological_both_forms() {
         }
     }
     // The literal α_c form protracts the clavicle by tens of degrees for forward reaches
-    // (MODEL.md §4.3): it leaves the physiological range there.
+    // (docs/model.md §4.3): it leaves the physiological range there.
     let lit = DickersonRhythm {
         alpha_c: AlphaCForm::Literal,
     };
@@ -296,7 +296,7 @@ fn path_length_continuous_across_wrap_boundary() {
                         );
                         transitions += 1;
                     } else {
-                        // The line entered the obstacle on the wrong side: MODEL.md §4.5's
+                        // The line entered the obstacle on the wrong side: docs/model.md §4.5's
                         // designated side sends the path round the other way (documented jump).
                         assert!(jump > 1e-4);
                         far_side += 1;
@@ -451,7 +451,7 @@ fn force_on_bodies_balances_and_matches_moment_arms() {
 
 #[test]
 fn hanging_arm_places_scapula_as_model_md_says() {
-    // MODEL.md §4.3 quick check: hanging arm, TS about 6 cm lateral of the spine at about the
+    // docs/model.md §4.3 quick check: hanging arm, TS about 6 cm lateral of the spine at about the
     // height of IJ, AI about 12 cm below it; AI moves about 11 cm laterally by 150° elevation.
     let m = model(1.0);
     let at = |e: f64| m.frame(&Posture::from_degrees(0.0, e, 0.0, 0.0, 0.0, 0.0).expect("range"));
@@ -488,7 +488,7 @@ fn hanging_arm_places_scapula_as_model_md_says() {
         "AI moved {:.3} m laterally",
         ai150.x - ai.x
     );
-    // Shoulder about 0.6 m above the seat (MODEL.md §2.3).
+    // Shoulder about 0.6 m above the seat (docs/model.md §2.3).
     let gh = f0.poses.get(Bone::Humerus).origin;
     assert!(
         (0.5..0.75).contains(&gh.z),

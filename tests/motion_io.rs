@@ -1,4 +1,4 @@
-//! Motion input (MODEL.md §2.3–2.4): readers (TRC, CSV, C3D), validation messages, gap filling,
+//! Motion input (docs/model.md §2.3–2.4): readers (TRC, CSV, C3D), validation messages, gap filling,
 //! landmark mapping, the zero-phase Butterworth filter and the differences.
 
 use std::collections::BTreeMap;

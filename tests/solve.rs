@@ -1,4 +1,4 @@
-//! The optimisation layer (MODEL.md §5): closed-form optimum, cross-check against the dense
+//! The optimisation layer (docs/model.md §5): closed-form optimum, cross-check against the dense
 //! reference solver, KKT, monotonicity over nested feasible sets, infeasibility diagnosis,
 //! input validation and determinism.
 

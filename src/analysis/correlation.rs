@@ -1,5 +1,5 @@
 //! Pearson correlation of hold-window nMFP and EMG, and the composite muscle groups
-//! (MODEL.md §7).
+//! (docs/model.md §7).
 
 use super::onoff::{Measure, Undefined};
 
@@ -51,5 +51,5 @@ pub const ALL_PECTORALIS_MAJOR: MuscleGroup = MuscleGroup {
     name: "all pectoralis major",
     elements: &[5, 6],
 };
-/// The composite groups of MODEL.md §7.
+/// The composite groups of docs/model.md §7.
 pub const COMPOSITE_GROUPS: [MuscleGroup; 3] = [ALL_TRAPEZIUS, ALL_DELTOID, ALL_PECTORALIS_MAJOR];

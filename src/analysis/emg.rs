@@ -1,4 +1,4 @@
-//! EMG trials from a CSV file (values in % MVC), for the evaluation methods of MODEL.md §7.
+//! EMG trials from a CSV file (values in % MVC), for the evaluation methods of docs/model.md §7.
 //!
 //! # Layout
 //! ```text

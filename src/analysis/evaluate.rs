@@ -1,4 +1,4 @@
-//! Model-versus-EMG evaluation of a set of trials (MODEL.md §7): the library entry point of
+//! Model-versus-EMG evaluation of a set of trials (docs/model.md §7): the library entry point of
 //! `shoulderlab evaluate --emg emg.csv`.
 
 use std::collections::BTreeSet;
@@ -229,7 +229,7 @@ fn evaluate_trial(
 /// Hold-window means of model and EMG of each trial for one target: `(trial, nMFP, EMG)`.
 type HoldPairs<'a> = Vec<(&'a TrialEvaluation, f64, f64)>;
 
-/// Evaluates model trials against EMG (MODEL.md §7):
+/// Evaluates model trials against EMG (docs/model.md §7):
 /// - the reach phase runs from the trial's first sample to [`end_of_reach`] of the resultant
 ///   shoulder torque (model time; where no end is found, the model hold window's start, flagged
 ///   in [`TrialEvaluation::reach_end_found`]); EMG samples at times up to the same instant

@@ -1,4 +1,4 @@
-//! Evaluation methods (MODEL.md §7, dissertation chapter IV): trial phases, on/off
+//! Evaluation methods (docs/model.md §7, dissertation chapter IV): trial phases, on/off
 //! classification and its concordance with EMG, and correlation of hold-window nMFP with EMG.
 //!
 //! In: model trials as plain data ([`ModelTrial`]: times, resultant shoulder torque, nMFP of

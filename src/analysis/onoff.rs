@@ -1,4 +1,4 @@
-//! On/off classification of muscles and its concordance between model and EMG (MODEL.md §7,
+//! On/off classification of muscles and its concordance between model and EMG (docs/model.md §7,
 //! dissertation eqs 4.7–4.13).
 
 use std::fmt;

@@ -1,4 +1,4 @@
-//! Trial phases (MODEL.md §7, dissertation chapter IV): the hold window and the end of the
+//! Trial phases (docs/model.md §7, dissertation chapter IV): the hold window and the end of the
 //! reach phase.
 
 /// Half-width of the hold window \[s\]: the middle second of a trial is midpoint ± 0.5 s.
@@ -102,7 +102,7 @@ pub struct ReachEnd {
     pub tolerance: f64,
 }
 
-/// End of the reach phase (MODEL.md §7): the first time the signal — the resultant shoulder
+/// End of the reach phase (docs/model.md §7): the first time the signal — the resultant shoulder
 /// torque \[N·m\] — stays within a tolerance of its hold value for 200 ms.
 ///
 /// Exact rule:

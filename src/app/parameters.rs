@@ -111,7 +111,7 @@ impl ShoulderApp {
         })
         .response
         .on_hover_text(
-            "the two readings of the clavicle factor of the shoulder rhythm (MODEL.md 4.3)",
+            "the two readings of the clavicle factor of the shoulder rhythm (docs/model.md §4.3)",
         );
         // A slider that is being dragged re-solves on every change: each request supersedes
         // the one before.

@@ -35,7 +35,7 @@ impl MotionArgs {
     }
 }
 
-/// The muscle model's settings (MODEL.md §5.3–§5.5) and the solver.
+/// The muscle model's settings (docs/model.md §5.3–§5.5) and the solver.
 #[derive(Args, Clone, Debug)]
 pub struct ModelEditArgs {
     /// Stability multiplier ϑ (0.4–1.0 in the study).
@@ -53,7 +53,7 @@ pub struct ModelEditArgs {
     /// Solve against the static loads instead of the dynamic ones.
     #[arg(long)]
     pub static_loads: bool,
-    /// Clavicle α_c form of the rhythm: decision or literal (MODEL.md §4.3).
+    /// Clavicle α_c form of the rhythm: decision or literal (docs/model.md §4.3).
     #[arg(long, default_value = "decision")]
     pub alpha_c: String,
     /// Muscle force solver: fast (specialised, warm-started) or clarabel (the reference).

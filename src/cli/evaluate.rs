@@ -1,4 +1,4 @@
-//! `shoulderlab evaluate`: model trials against EMG (MODEL.md §7): on/off concordance and
+//! `shoulderlab evaluate`: model trials against EMG (docs/model.md §7): on/off concordance and
 //! correlations.
 //!
 //! Before comparing: an EMG trial whose azimuth differs from its model trial's is refused (it

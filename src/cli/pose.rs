@@ -38,7 +38,7 @@ pub struct PoseArgs {
     /// Subject preset: male-mean, female-mean.
     #[arg(long, default_value = "male-mean")]
     pub subject: String,
-    /// Clavicle α_c form of the rhythm: decision or literal (MODEL.md §4.3).
+    /// Clavicle α_c form of the rhythm: decision or literal (docs/model.md §4.3).
     #[arg(long, default_value = "decision")]
     pub alpha_c: String,
     /// Use this model asset instead of the built-in one.

@@ -16,7 +16,7 @@ use super::args::solver_kind;
 
 #[derive(Args, Clone)]
 pub struct StudyArgs {
-    /// Grid: `dissertation` (the 78 reaches of MODEL.md §2.2).
+    /// Grid: `dissertation` (the 78 reaches of docs/model.md §2.2).
     #[arg(long, default_value = "dissertation")]
     pub grid: String,
     /// Subject presets, comma-separated.

@@ -1,11 +1,11 @@
-//! Body segment parameters of the arm (MODEL.md §3): mass, centre-of-mass location and
+//! Body segment parameters of the arm (docs/model.md §3): mass, centre-of-mass location and
 //! principal moments of inertia of the hand, forearm and upper arm.
 //!
 //! In: a [`Subject`] (sex, mass M, stature S) and the segment lengths of a trial. Out: one
 //! [`SegmentInertia`] per segment.
 //!
 //! Two parameter sets, selected by [`BspModel`]:
-//! - [`BspModel::ZatsiorskyClauser`] (default, MODEL.md §3): mass and moments of inertia from
+//! - [`BspModel::ZatsiorskyClauser`] (default, docs/model.md §3): mass and moments of inertia from
 //!   the Zatsiorsky–Seluyanov mass/stature regressions `y = b0 + b1·M[kg] + b2·S[cm]`
 //!   (Zatsiorsky V. M., *Kinetics of Human Motion*, Human Kinetics 2002, Tables A2.6 (male) and
 //!   A2.7 (female); transcribed from the `body-segment-param` repository, Apache-2.0,
@@ -19,7 +19,7 @@
 //!   (`derived/deleva1996_table4_upper_limb.csv`): mass as % of body mass, CoM as % of the
 //!   joint-centre length, radii of gyration as % of length, applied to the trial's own lengths.
 //!
-//! Axes. Moments are about the segment CoM along the segment axes of MODEL.md §3 (x long
+//! Axes. Moments are about the segment CoM along the segment axes of docs/model.md §3 (x long
 //! axis). Upper arm and forearm: y is anterior and z the flexion axis (medio-lateral) in the
 //! reference posture, so `I = (I_long, I_ap, I_ml)`. Hand: y points to the ulnar side
 //! (medio-lateral in the anatomical position) and z palmar (antero-posterior), so
@@ -45,14 +45,14 @@ use crate::model::subject::{Sex, Subject};
 /// Which body-segment-parameter set to use (module docs).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum BspModel {
-    /// Zatsiorsky–Seluyanov regressions (mass, inertia) + Clauser (1969) CoM ratios (MODEL.md §3).
+    /// Zatsiorsky–Seluyanov regressions (mass, inertia) + Clauser (1969) CoM ratios (docs/model.md §3).
     #[default]
     ZatsiorskyClauser,
     /// de Leva (1996) Table 4 (mass %, CoM %, radii of gyration %).
     DeLeva,
 }
 
-/// The three segments of the arm, distal to proximal (MODEL.md §3: hand 1, forearm 2, upper
+/// The three segments of the arm, distal to proximal (docs/model.md §3: hand 1, forearm 2, upper
 /// arm 3).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Segment {

@@ -37,7 +37,7 @@ pub enum DynamicsError {
     /// Too few frames to differentiate.
     #[error(
         "{source_name}: {frames} frame(s); at least {min} are needed (central differences need \
-         a neighbour on each side, MODEL.md §2.4)"
+         a neighbour on each side, docs/model.md §2.4)"
     )]
     TooFewFrames {
         /// Motion source.

@@ -1,4 +1,4 @@
-//! Segment frames (dissertation Table 2.2, MODEL.md §3) and the straight-elbow rule for the
+//! Segment frames (dissertation Table 2.2, docs/model.md §3) and the straight-elbow rule for the
 //! flexion axis (module docs of [`crate::dynamics`]).
 //!
 //! In: the [`ArmLandmarks`] and the straight-elbow threshold \[deg\]. Out: the segments' unit

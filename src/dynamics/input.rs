@@ -1,6 +1,6 @@
 //! The motion the inverse dynamics reads: the checks on its sampling and parameters, the arm's
 //! landmark trajectories (with the hand's ulnar/radial pair chosen), low-passed before any
-//! differentiation (MODEL.md §2.4).
+//! differentiation (docs/model.md §2.4).
 //!
 //! In: a [`Motion`], the hand load \[kg\] and [`DynamicsOptions`]. Out: Δt \[s\] and the
 //! [`ArmLandmarks`], or the [`DynamicsError`] of the first landmark or frame that is wrong.
@@ -131,7 +131,7 @@ pub(super) fn arm_landmarks(
     options: &DynamicsOptions,
 ) -> Result<ArmLandmarks, DynamicsError> {
     let src = &motion.source;
-    let hhc = trajectory(motion, HHC, "the glenohumeral joint centre is the shoulder end of the upper arm; estimate it from AC and the thorax (MODEL.md §2.3)")?;
+    let hhc = trajectory(motion, HHC, "the glenohumeral joint centre is the shoulder end of the upper arm; estimate it from AC and the thorax (docs/model.md §2.3)")?;
     let ejc = trajectory(
         motion,
         EJC,
@@ -165,7 +165,7 @@ pub(super) fn arm_landmarks(
     let ulnar = trajectory(motion, ulnar_name, "")?;
     let radial = trajectory(motion, radial_name, "")?;
 
-    // Optional low-pass (MODEL.md §2.4) before any differentiation.
+    // Optional low-pass (docs/model.md §2.4) before any differentiation.
     let smooth = |name: &str, x: &[Vec3]| -> Result<Vec<Vec3>, DynamicsError> {
         match options.cutoff_hz {
             Some(fc) => filtfilt_trajectory(x, fc, motion.sample_rate_hz).map_err(|cause| {

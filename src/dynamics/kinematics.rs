@@ -1,11 +1,11 @@
-//! Segment orientation, angular velocity and angular acceleration (MODEL.md §3, dissertation
+//! Segment orientation, angular velocity and angular acceleration (docs/model.md §3, dissertation
 //! eqs 2.3–2.4).
 //!
 //! In: a segment's orientation history `lab_from_segment` (one rotation per frame, uniform
 //! sampling Δt). Out: orientation angles, angular velocity ω \[rad/s\] and angular
 //! acceleration α \[rad/s²\], both in the **lab** frame.
 //!
-//! Two equivalent routes, both by the central differences of MODEL.md §2.4 (one-sided at the
+//! Two equivalent routes, both by the central differences of docs/model.md §2.4 (one-sided at the
 //! ends, [`crate::motion::filter`]):
 //! - **Rotation matrices** ([`angular_from_rotations`], the default of the inverse dynamics):
 //!   `Ṙ Rᵀ = [ω]×` and `R̈ Rᵀ = [α]× + [ω]×²`; since `[ω]×²` is symmetric, ω and α are the
@@ -23,7 +23,7 @@
 //! intrinsic rotations about **positive** axes: `lab_from_segment = Rz(ψ) Ry(θ) Rx(φ)` (3-2-1)
 //! or `Ry(ψ) Rz(θ) Rx(φ)` (2-3-1). **Decision**: the angles describe each segment relative to
 //! the lab frame (not to its proximal segment); the dissertation uses them to obtain each
-//! segment's absolute angular motion. (The shoulder-rhythm sequence of MODEL.md §4.3, with its
+//! segment's absolute angular motion. (The shoulder-rhythm sequence of docs/model.md §4.3, with its
 //! −y second axis, is a different convention: [`crate::math::Euler321`].)
 
 use crate::math::{rot_x, rot_y, rot_z, Rot, Vec3};

@@ -1,4 +1,4 @@
-//! Hand load as a percentage of strength (MODEL.md §2.2).
+//! Hand load as a percentage of strength (docs/model.md §2.2).
 //!
 //! **Decision** (the dissertation sets loads as 0, 25 and 50 % of "static shoulder strength"
 //! without a formula): percentage p gives the load mass `m = p/100 · F_S / g` with
@@ -9,7 +9,7 @@
 //! (`d_upper = f_upper L_upper`, `d_fore = L_upper + f_fore L_fore`,
 //! `d_hand = L_upper + L_fore + f_hand L_hand`, f the CoM fractions of [`super::bsp`]).
 //! F_S is then the largest force the subject can hold at the grip in that pose, so p = 100 %
-//! loads the shoulder to exactly τS. τS includes the arm's own weight (MODEL.md §2.1), hence
+//! loads the shoulder to exactly τS. τS includes the arm's own weight (docs/model.md §2.1), hence
 //! the subtraction.
 
 use super::bsp::{BodySegmentParameters, SegmentLengths};
@@ -68,7 +68,7 @@ pub fn load_from_strength_percent(
     })
 }
 
-/// The hand load of a trial as a user gives it (MODEL.md §2.2): a mass, or a percentage of the
+/// The hand load of a trial as a user gives it (docs/model.md §2.2): a mass, or a percentage of the
 /// subject's static shoulder strength that [`load_from_strength_percent`] turns into one.
 ///
 /// Written and read as text the way the command line, the settings and the reports show it:
@@ -85,7 +85,7 @@ pub fn load_from_strength_percent(
 pub enum Load {
     /// A mass [kg].
     Kg(f64),
-    /// A percentage of the subject's static shoulder strength (MODEL.md §2.2).
+    /// A percentage of the subject's static shoulder strength (docs/model.md §2.2).
     PercentOfStrength(f64),
 }
 

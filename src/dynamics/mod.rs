@@ -1,4 +1,4 @@
-//! External dynamic torque model: inverse dynamics of the arm (MODEL.md §3, dissertation
+//! External dynamic torque model: inverse dynamics of the arm (docs/model.md §3, dissertation
 //! §2.4 and §3.2.2).
 //!
 //! In: a [`Motion`] with the landmark trajectories [`HHC`], [`EJC`], [`WJC`], [`GRIP`] and,
@@ -11,7 +11,7 @@
 //! raw and as fractions of τS ([`TorqueSummary`]).
 //!
 //! ```text
-//! Motion ── low-pass (optional, 6 Hz filtfilt, MODEL.md §2.4) ── segment frames (Table 2.2)
+//! Motion ── low-pass (optional, 6 Hz filtfilt, docs/model.md §2.4) ── segment frames (Table 2.2)
 //!        ── ω, α per segment (Ṙ·Rᵀ, or Euler-angle derivatives) ── CoM accelerations
 //!        ── Newton–Euler hand → forearm → upper arm ──▶ joint loads, summaries
 //! ```
@@ -22,9 +22,9 @@
 //! muscles crossing it must supply to hold and move everything distal of it. For an arm held
 //! still, the shoulder force points up (it carries the arm's weight) and the shoulder moment
 //! opposes gravity's moment; this is the right-hand side of the muscle equilibrium rows of
-//! MODEL.md §5.2. The force the distal segment exerts on the proximal one is its negative.
+//! docs/model.md §5.2. The force the distal segment exerts on the proximal one is its negative.
 //!
-//! # Segment frames (dissertation Table 2.2, MODEL.md §3)
+//! # Segment frames (dissertation Table 2.2, docs/model.md §3)
 //! - Hand: x = WJC → grip; y = the ulnar direction (MCP2 → MCP5, else RS → US) made
 //!   perpendicular to x; z = x × y (palmar; cranial with the palm up).
 //! - Forearm: x = EJC → WJC; upper arm: x = HHC → EJC. Their common z is the flexion axis
@@ -48,16 +48,16 @@
 //! where (F_d, M_d) is the load of the next distal joint. At the grip the load is a point
 //! mass m_L: `F_grip = m_L (a_grip − g)`, `M_grip = 0`. The **static** variant sets every
 //! acceleration, ω and α to zero (weights only). The force to press a target button is
-//! neglected (MODEL.md §3). CoM positions are `p + f (d − p)` with the CoM fraction f of
+//! neglected (docs/model.md §3). CoM positions are `p + f (d − p)` with the CoM fraction f of
 //! [`bsp`], recomputed every frame; their accelerations and the grip's are central
-//! differences (MODEL.md §2.4) of those trajectories.
+//! differences (docs/model.md §2.4) of those trajectories.
 //!
 //! # Outputs
 //! Joint loads are given in the lab frame and in the frame of the segment they act on
 //! (wrist → hand, elbow → forearm, shoulder → upper arm); [`SegmentMotion`] carries every
 //! frame's `lab_from_segment` for any other expression. The external elbow flexion torque is
 //! the elbow moment's component about the forearm z (flexion) axis: positive = the flexors
-//! must supply it (MODEL.md §5.2 row 1).
+//! must supply it (docs/model.md §5.2 row 1).
 //!
 //! # Files
 //! Options and [`inverse_dynamics`] here; the motion's checks and landmarks in `input.rs`;

@@ -4,7 +4,7 @@
 use super::bsp::BspModel;
 use crate::math::Vec3;
 
-/// Gravitational acceleration \[m/s²\] (MODEL.md §1), acting along −Z.
+/// Gravitational acceleration \[m/s²\] (docs/model.md §1), acting along −Z.
 pub const GRAVITY_M_S2: f64 = 9.81;
 
 /// Glenohumeral joint centre landmark.

@@ -57,7 +57,7 @@ pub struct SegmentMotion {
     pub com_acceleration: Vec<Vec3>,
 }
 
-/// Per-trial summary of the resultant shoulder torque (MODEL.md §3 outputs).
+/// Per-trial summary of the resultant shoulder torque (docs/model.md §3 outputs).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TorqueSummary {
     /// Maximum over the frames \[N·m\].

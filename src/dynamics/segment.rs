@@ -1,6 +1,6 @@
 //! Kinematics of one segment over a trial: its orientation angles, angular velocity and
 //! acceleration ([`kinematics`](super::kinematics), by the route of [`AngularMethod`]), its
-//! centre of mass and that point's acceleration (central differences, MODEL.md §2.4).
+//! centre of mass and that point's acceleration (central differences, docs/model.md §2.4).
 //!
 //! In: the segment's `lab_from_segment` rotations, its proximal and distal joint trajectories
 //! [m], the body segment parameters (CoM fraction), Δt \[s\]. Out: a [`SegmentMotion`].

@@ -1,4 +1,4 @@
-//! The effort regressions of the dissertation (§2.4.5, eqs 7–8; MODEL.md §6) and the Borg
+//! The effort regressions of the dissertation (§2.4.5, eqs 7–8; docs/model.md §6) and the Borg
 //! CR-10 clamp.
 //!
 //! In: τn, the subject (τS, stature) and the target (elevation above the seat pan, azimuth,
@@ -42,7 +42,7 @@ pub struct EffortInputs {
     /// S: the subject's stature \[m\].
     pub stature_m: f64,
     /// E: the target's elevation (height) above the seat pan \[cm\]. Not the elevation angle
-    /// of MODEL.md §2.2: eq 8 takes a height in centimetres.
+    /// of docs/model.md §2.2: eq 8 takes a height in centimetres.
     pub elevation_cm: f64,
     /// A: the target's azimuth from the sagittal plane, positive to the right \[deg\].
     pub azimuth_deg: f64,
@@ -74,7 +74,7 @@ impl EffortInputs {
 }
 
 /// Height of a lab-frame point above the seat pan \[cm\] (the lab origin is the seat-pan
-/// centre, +Z superior; MODEL.md §1): eq 8's E.
+/// centre, +Z superior; docs/model.md §1): eq 8's E.
 pub fn elevation_cm_above_seat(point_in_lab: &Vec3) -> f64 {
     point_in_lab.z * 100.0
 }

@@ -1,4 +1,4 @@
-//! Effort prediction (MODEL.md §6; dissertation §2.4.5, eqs 7–8; chapter V).
+//! Effort prediction (docs/model.md §6; dissertation §2.4.5, eqs 7–8; chapter V).
 //!
 //! In: trial summaries (the normalised mean resultant shoulder torque τn of
 //! [`TorqueSummary::mean_fraction`]), the subject (τS, stature) and the target (elevation

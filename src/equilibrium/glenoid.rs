@@ -1,4 +1,4 @@
-//! The glenoid frame and the GH stability cone (MODEL.md §5.4, dissertation eqs 3.16–3.17).
+//! The glenoid frame and the GH stability cone (docs/model.md §5.4, dissertation eqs 3.16–3.17).
 //!
 //! In: the [`Model`] (its glenoid normal) and a frame's scapula pose, the stability multiplier
 //! ϑ. Out: a [`GlenoidFrame`]: the compression direction n_g, the superior and anterior shear
@@ -12,10 +12,10 @@ use crate::model::asset::Bone;
 use crate::model::geometry::{GeometryFrame, Model};
 
 /// Dislocation shear/compression ratios r_j at 0°, 45°, …, 315° (Lippitt & Matsen 1993, as
-/// given in the dissertation; MODEL.md §5.4). **Source: dissertation.**
+/// given in the dissertation; docs/model.md §5.4). **Source: dissertation.**
 pub const STABILITY_RATIOS: [f64; N_STABILITY] = [0.51, 0.33, 0.29, 0.40, 0.56, 0.43, 0.30, 0.35];
 
-/// The glenoid frame in the lab (MODEL.md §5.4).
+/// The glenoid frame in the lab (docs/model.md §5.4).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GlenoidFrame {
     /// Unit compression direction n_g, into the fossa.
@@ -28,7 +28,7 @@ pub struct GlenoidFrame {
     pub directions: [Vec3; N_STABILITY],
 }
 
-/// The eight stability directions S_j = n_g + ϑ r_j d_j (MODEL.md §5.4, dissertation eqs
+/// The eight stability directions S_j = n_g + ϑ r_j d_j (docs/model.md §5.4, dissertation eqs
 /// 3.16–3.17), d_j at compass angle 45°·(j − 1) from `superior` towards `anterior`.
 pub fn stability_directions(
     compression: Vec3,

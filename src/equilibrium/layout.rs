@@ -1,4 +1,4 @@
-//! The layout of the shoulder's equilibrium system (MODEL.md §5.1–§5.2): which column of A is
+//! The layout of the shoulder's equilibrium system (docs/model.md §5.1–§5.2): which column of A is
 //! which unknown and which row is which equation, stated once.
 //!
 //! In: nothing. Out: [`Unknown`] and [`Row`] with their indices (`const fn index`) and the
@@ -38,7 +38,7 @@ impl Axis {
     }
 }
 
-/// The three joints whose contact forces are unknowns (spherical joints, MODEL.md §5.1).
+/// The three joints whose contact forces are unknowns (spherical joints, docs/model.md §5.1).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Joint {
     /// Glenohumeral: G, the force of the scapula on the humerus.
@@ -114,10 +114,10 @@ impl StContact {
     }
 }
 
-/// Number of GH stability directions S_j (MODEL.md §5.4: one every 45°).
+/// Number of GH stability directions S_j (docs/model.md §5.4: one every 45°).
 pub const N_STABILITY: usize = 8;
 
-/// One column of A: one unknown of the force distribution problem (MODEL.md §5.1).
+/// One column of A: one unknown of the force distribution problem (docs/model.md §5.1).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Unknown {
     /// Muscle element force f_{i+1} [N], tension along the path; `i` = Appendix F number − 1,
@@ -190,7 +190,7 @@ impl Unknown {
     }
 }
 
-/// Number of unknowns (MODEL.md §5.1).
+/// Number of unknowns (docs/model.md §5.1).
 pub const N_UNKNOWNS: usize = FIRST_STABILITY + N_STABILITY;
 /// First ligament unknown.
 pub const LIGAMENTS: usize = Unknown::Ligament(Ligament::Conoid).index();
@@ -205,7 +205,7 @@ pub const ST: usize = Unknown::Scapulothoracic(StContact::Superior).index();
 /// First stability coefficient.
 pub const STAB: usize = Unknown::Stability(0).index();
 
-/// A vector equation of the system: three rows, x, y, z in the lab frame (MODEL.md §5.2).
+/// A vector equation of the system: three rows, x, y, z in the lab frame (docs/model.md §5.2).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Equation {
     /// Whole arm (humerus, forearm, hand) force balance.
@@ -254,7 +254,7 @@ impl Equation {
     }
 }
 
-/// One row of A: one scalar equilibrium equation (MODEL.md §5.2).
+/// One row of A: one scalar equilibrium equation (docs/model.md §5.2).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Row {
     /// Elbow flexion: Σ f_i e_i = τ_elbow.
@@ -293,7 +293,7 @@ impl Row {
     }
 }
 
-/// Number of equality rows (MODEL.md §5.2).
+/// Number of equality rows (docs/model.md §5.2).
 pub const N_ROWS: usize = 1 + 3 * Equation::ALL.len();
 
 /// Names of the rows in order ([`Row::name`]), for messages and `run --dump-system`.
@@ -321,7 +321,7 @@ pub fn unknown_names() -> Vec<String> {
 mod tests {
     use super::*;
 
-    /// The layout of MODEL.md §5.1–§5.2: 60 unknowns in the documented blocks, 22 rows.
+    /// The layout of docs/model.md §5.1–§5.2: 60 unknowns in the documented blocks, 22 rows.
     #[test]
     fn indices_are_the_documented_ones() {
         assert_eq!((N_UNKNOWNS, N_ROWS), (60, 22));

@@ -1,4 +1,4 @@
-//! The shoulder's equilibrium system of one frame (MODEL.md §5.1–§5.4, dissertation Table 3.2,
+//! The shoulder's equilibrium system of one frame (docs/model.md §5.1–§5.4, dissertation Table 3.2,
 //! eqs 3.16–3.17): the 22 × 60 matrix A, the right-hand side b, the bounds and the objective
 //! of the muscle force prediction.
 //!
@@ -42,9 +42,9 @@
 //! ([`crate::dynamics::JointLoad`] convention), lab frame. Every muscle column comes from the
 //! force-on-bodies rule ([`crate::model::geometry::MusclePath::body_loads`]); the arm columns
 //! sum the humerus, forearm and hand, so muscles that cross only the elbow cancel there and
-//! appear in the elbow row alone (MODEL.md §5.2).
+//! appear in the elbow row alone (docs/model.md §5.2).
 //!
-//! # Stability cone (MODEL.md §5.4)
+//! # Stability cone (docs/model.md §5.4)
 //! S_j = n_g + ϑ r_j d_j, with n_g the unit compression direction into the glenoid (asset,
 //! scapula frame), d_j the unit shear direction at compass angle 45°·(j − 1) in the glenoid
 //! plane: 0° superior (towards the acromion, away from the inferior angle), 90° anterior, 180°

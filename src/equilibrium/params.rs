@@ -1,4 +1,4 @@
-//! The parameters of the muscle model that a user changes (MODEL.md §5.3–§5.5): stability
+//! The parameters of the muscle model that a user changes (docs/model.md §5.3–§5.5): stability
 //! multiplier, strength scale, per-element bound scales and disabled elements, the objective.
 //!
 //! In: a subject's strength or edited values. Out: validated [`SystemParameters`] and a muscle
@@ -11,7 +11,7 @@ use crate::model::asset::{N_ELEMENTS, SPECIFIC_TENSION_N_PER_CM2};
 /// dissertation Table 2.1 (Decision: the reference body's muscles are taken as his).
 pub const REFERENCE_STRENGTH_NM: f64 = 52.3;
 
-/// Which objective to minimise (MODEL.md §5.5).
+/// Which objective to minimise (docs/model.md §5.5).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum ObjectiveKind {
@@ -24,7 +24,7 @@ pub enum ObjectiveKind {
     SquaredForce,
 }
 
-/// The parameters of the muscle model that a user changes (MODEL.md §5.3–§5.5): each a
+/// The parameters of the muscle model that a user changes (docs/model.md §5.3–§5.5): each a
 /// parameter of the pipeline, not a code change.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SystemParameters {
@@ -53,7 +53,7 @@ impl SystemParameters {
     }
 
     /// The force bound of muscle element `element` (Appendix F number − 1, `< N_ELEMENTS`)
-    /// with PCSA `pcsa_cm2` [cm²]: F_max = σ·PCSA·k_S·s [N] (MODEL.md §5.3), whether or not
+    /// with PCSA `pcsa_cm2` [cm²]: F_max = σ·PCSA·k_S·s [N] (docs/model.md §5.3), whether or not
     /// the element is disabled (a disabled element's upper bound is 0 in the system).
     pub fn max_force_n(&self, element: usize, pcsa_cm2: f64) -> f64 {
         SPECIFIC_TENSION_N_PER_CM2 * pcsa_cm2 * self.strength_scale * self.bound_scale[element]

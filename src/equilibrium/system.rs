@@ -1,4 +1,4 @@
-//! Assembly of one frame's force problem (MODEL.md §5.2–§5.3, dissertation Table 3.2): the
+//! Assembly of one frame's force problem (docs/model.md §5.2–§5.3, dissertation Table 3.2): the
 //! 22 × 60 matrix A, the right-hand side b, the bounds and the objective.
 //!
 //! In: the [`Model`], its [`GeometryFrame`], the frame's [`ExternalLoads`] (inverse dynamics)
@@ -28,7 +28,7 @@ pub struct ExternalLoads {
     pub elbow_flexion_torque: f64,
 }
 
-/// The part of a frame's system that depends on its geometry alone (MODEL.md §5.2): every
+/// The part of a frame's system that depends on its geometry alone (docs/model.md §5.2): every
 /// column of A except the stability cone, and the glenoid frame. A pipeline computes it once
 /// per frame and completes the system for each load and parameter set with
 /// [`assemble_from`], so that changing ϑ, a bound or the load re-assembles nothing geometric.
@@ -181,7 +181,7 @@ pub fn empty_problem() -> ForceProblem {
 /// Completes a frame's system in `out` (its buffers reused, no allocation once they have the
 /// shoulder's shape): A from `system` with the [`Unknown::Stability`] columns for ϑ (−S_j in
 /// the [`Equation::Stability`] rows), b from the loads (the elbow and arm rows), the bounds of
-/// MODEL.md §5.3 and the objective.
+/// docs/model.md §5.3 and the objective.
 pub fn assemble_from(
     model: &Model,
     system: &GeometrySystem,
@@ -221,7 +221,7 @@ pub fn assemble_from(
     assemble_objective(model, params, &mut out.objective);
 }
 
-/// The bounds of MODEL.md §5.3: 0 ≤ f_i ≤ F_max,i (0 when disabled), ligaments fixed at 0,
+/// The bounds of docs/model.md §5.3: 0 ≤ f_i ≤ F_max,i (0 when disabled), ligaments fixed at 0,
 /// contact forces free, scapulothoracic contacts and stability coefficients ≥ 0.
 fn assemble_bounds(model: &Model, params: &SystemParameters, out: &mut ForceProblem) {
     out.lower.clear();
@@ -250,7 +250,7 @@ fn assemble_bounds(model: &Model, params: &SystemParameters, out: &mut ForceProb
     }
 }
 
-/// The objective of MODEL.md §5.5 over the muscle unknowns, in `objective` (its buffers
+/// The objective of docs/model.md §5.5 over the muscle unknowns, in `objective` (its buffers
 /// reused when the kind is unchanged).
 fn assemble_objective(model: &Model, params: &SystemParameters, objective: &mut Objective) {
     let weights = |w: &mut Vec<(usize, f64)>| {

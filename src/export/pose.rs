@@ -54,7 +54,7 @@ pub struct PoseReport {
     pub ribcage_adjustment_deg: [f64; 3],
     /// True if the ribcage constraint could not be met.
     pub ribcage_unresolved: bool,
-    /// Segment frames (MODEL.md §4.1).
+    /// Segment frames (docs/model.md §4.1).
     pub frames: Vec<FrameReport>,
     /// The 38 elements.
     pub elements: Vec<ElementReport>,

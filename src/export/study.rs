@@ -1,4 +1,4 @@
-//! The study table (MODEL.md §8): one row per trial of a grid, with a documented, stable
+//! The study table (docs/model.md §8): one row per trial of a grid, with a documented, stable
 //! schema.
 //!
 //! In: a trial's [`Condition`] and its [`Evaluation`]. Out: the header ([`study_header`]) and a
@@ -8,7 +8,7 @@
 //! `subject, azimuth, elevation, distance, load_pct, load_kg, theta`, then
 //! `norm_max_torque, norm_mean_torque, norm_integrated_torque` (dynamic resultant shoulder torque
 //! over τS; the integrated one in s), `static_norm_max_torque, static_norm_mean_torque,
-//! static_norm_integrated_torque`, `effort_eq7, effort_eq8` (MODEL.md §6), `infeasible_frames,
+//! static_norm_integrated_torque`, `effort_eq7, effort_eq8` (docs/model.md §6), `infeasible_frames,
 //! max_residual`, then for every element NN = 01…38 (Appendix F number, snake-case name)
 //! `peak_nmfp_NN_name` and then `hold_nmfp_NN_name` (nMFP as a fraction of F_max).
 

@@ -4,7 +4,7 @@
 //! In: a TOML file (`assets/model/shoulder.toml`, derived by `model::derive`, behind the cargo
 //! feature `derive`).
 //! Out: a validated [`ModelAsset`]. Every coordinate is given in the segment frame of the bone
-//! it belongs to (MODEL.md §4.1); see `assets/model/README.md` for the frames and provenance.
+//! it belongs to (docs/model.md §4.1); see `assets/model/README.md` for the frames and provenance.
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -22,11 +22,11 @@ pub const DEFAULT_ASSET_PATH: &str = "assets/model/shoulder.toml";
 pub const N_ELEMENTS: usize = 38;
 
 /// Specific tension σ [N/cm²] of skeletal muscle (Wood 1989), the one value of the model:
-/// a muscle element's force bound is σ·PCSA·k_S (MODEL.md §5.3) and the asset's PCSA are the
+/// a muscle element's force bound is σ·PCSA·k_S (docs/model.md §5.3) and the asset's PCSA are the
 /// source maximum forces divided by it. **Source: dissertation.**
 pub const SPECIFIC_TENSION_N_PER_CM2: f64 = 88.0;
 
-/// The rigid bodies of the geometry model (MODEL.md §4.1).
+/// The rigid bodies of the geometry model (docs/model.md §4.1).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Bone {
@@ -115,7 +115,7 @@ impl Attachment {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BoneDef {
-    /// How the segment frame is defined (prose, MODEL.md §4.1).
+    /// How the segment frame is defined (prose, docs/model.md §4.1).
     pub frame: String,
     /// Landmarks [m] in the segment frame.
     pub landmarks: BTreeMap<String, [f64; 3]>,
@@ -201,7 +201,7 @@ pub struct ElementDef {
     #[serde(default)]
     pub wrap: Option<String>,
     /// Designated side of the wrap: a direction in the wrap bone's frame that the wrapped path
-    /// passes over (the physiological side, MODEL.md §4.5).
+    /// passes over (the physiological side, docs/model.md §4.5).
     #[serde(default)]
     pub wrap_side: Option<[f64; 3]>,
     /// Which source elements formed it, or "estimated by anatomy".
@@ -211,7 +211,7 @@ pub struct ElementDef {
     pub estimated: bool,
 }
 
-/// A scapulothoracic contact point (MODEL.md §4.6).
+/// A scapulothoracic contact point (docs/model.md §4.6).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ContactDef {
@@ -221,7 +221,7 @@ pub struct ContactDef {
     pub point: [f64; 3],
 }
 
-/// A ligament: placed and drawn, inactive in the force model (MODEL.md §4.6).
+/// A ligament: placed and drawn, inactive in the force model (docs/model.md §4.6).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LigamentDef {
@@ -239,7 +239,7 @@ pub struct LigamentDef {
 pub struct Reference {
     /// Stature of the reference body [m].
     pub stature_m: f64,
-    /// Thorax length of the reference body [m] (70 % of T1–L5; MODEL.md §4.2).
+    /// Thorax length of the reference body [m] (70 % of T1–L5; docs/model.md §4.2).
     pub thorax_length_m: f64,
     /// L5/S1 of the upright reference body in the lab (seat) frame [m].
     pub l5s1_in_lab: [f64; 3],
@@ -304,7 +304,7 @@ pub enum AssetError {
     },
 }
 
-/// The Appendix F names, by number − 1 (MODEL.md §4.4).
+/// The Appendix F names, by number − 1 (docs/model.md §4.4).
 pub const ELEMENT_NAMES: [&str; N_ELEMENTS] = [
     "Latissimus Dorsi I (Upper)",
     "Latissimus Dorsi II (Lower)",

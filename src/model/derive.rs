@@ -1,5 +1,5 @@
 //! Derivation of the project's model asset from the open reference data in `../shared/reference/`
-//! (MODEL.md §10). Every step is listed in `assets/model/README.md`; the numbers that carry over
+//! (docs/model.md §10). Every step is listed in `assets/model/README.md`; the numbers that carry over
 //! keep their citation (DAS4: Chadwick et al. 2014, MIT; de Leva 1996; Mortensen et al. 2018).
 //! A build tool, not part of the shipped library: compiled only with the cargo feature
 //! `derive` (`cargo run --features derive -- derive-asset`).
@@ -39,7 +39,7 @@ use round::{r3, round_sig};
 /// Specific tension used to turn the DAS4 maximum isometric forces into PCSA [N/cm²].
 /// **Decision**: the dissertation's own σ = 88 N/cm² (Wood 1989), so that its bounds
 /// σ·PCSA·k_S reproduce the source forces at k_S = 1. The cubic-stress optimum does not depend
-/// on this choice (MODEL.md §10); only the bounds do.
+/// on this choice (docs/model.md §10); only the bounds do.
 pub const SIGMA_REF_N_PER_CM2: f64 = crate::model::asset::SPECIFIC_TENSION_N_PER_CM2;
 
 /// de Leva (1996) Table 4, male: upper arm (SJC–EJC) 281.7 mm, stature 1741 mm.

@@ -1,4 +1,4 @@
-//! The geometry model (MODEL.md §1, §2.1, §4): the model asset, subject scaling, shoulder
+//! The geometry model (docs/model.md §1, §2.1, §4): the model asset, subject scaling, shoulder
 //! rhythm, posture, muscle paths with wrapping, moment arms and the force-on-bodies rule.
 
 pub mod asset;

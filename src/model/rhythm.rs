@@ -1,5 +1,5 @@
 //! Shoulder rhythm: clavicle and scapula orientation from humerus orientation
-//! (dissertation eqs 3.1–3.2, MODEL.md §4.3), and the ribcage constraint.
+//! (dissertation eqs 3.1–3.2, docs/model.md §4.3), and the ribcage constraint.
 //!
 //! In: humerus Euler angles (3, −2, 1) in the sternum frame. Out: clavicle and scapula Euler
 //! angles in the sternum frame. Rhythms are pluggable through [`ShoulderRhythm`].
@@ -24,7 +24,7 @@ pub trait ShoulderRhythm: Send + Sync + std::fmt::Debug {
     fn name(&self) -> String;
 }
 
-/// The two readings of the clavicle α_c factor (MODEL.md §4.3).
+/// The two readings of the clavicle α_c factor (docs/model.md §4.3).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum AlphaCForm {
@@ -94,7 +94,7 @@ mod tests {
 
     #[test]
     fn check_values_hanging_arm() {
-        // MODEL.md §4.3 check values.
+        // docs/model.md §4.3 check values.
         let g = DickersonRhythm::default().girdle(&Euler321::from_degrees(0.0, -90.0, 0.0));
         let c = g.clavicle.degrees();
         let s = g.scapula.degrees();

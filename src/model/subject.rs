@@ -1,4 +1,4 @@
-//! Subjects and uniform scaling of the reference body (MODEL.md §2.1, §4.2).
+//! Subjects and uniform scaling of the reference body (docs/model.md §2.1, §4.2).
 //!
 //! In: sex, stature, mass, strength. Out: the scale factor applied to every bone, attachment,
 //! wrapping surface and contact point of the reference asset.
@@ -17,7 +17,7 @@ pub enum Sex {
     Female,
 }
 
-/// A subject (MODEL.md §2.1).
+/// A subject (docs/model.md §2.1).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Subject {
     /// Preset or user name.
@@ -66,7 +66,7 @@ pub enum Percentile {
     P95,
 }
 
-/// How τS is set for a percentile preset (MODEL.md §2.1 gives only the sex defaults).
+/// How τS is set for a percentile preset (docs/model.md §2.1 gives only the sex defaults).
 ///
 /// **Decision**: [`StrengthRule::SexDefault`] is the default. τS is a measured strength; the
 /// dissertation publishes only the means of its 10 + 10 subjects (Table 2.1), and no survey in
@@ -223,14 +223,14 @@ impl Subject {
         Ok(())
     }
 
-    /// Uniform scale factor from stature (MODEL.md §4.2: used when no motion gives T1 and L5).
+    /// Uniform scale factor from stature (docs/model.md §4.2: used when no motion gives T1 and L5).
     pub fn scale_factor(&self, asset: &ModelAsset) -> f64 {
         self.stature_m / asset.reference.stature_m
     }
 }
 
 /// Scale factor from a measured T1–L5 distance \[m\]: thorax length (70 % of it) over the
-/// reference thorax length (MODEL.md §4.2).
+/// reference thorax length (docs/model.md §4.2).
 pub fn scale_from_t1_l5(asset: &ModelAsset, t1_l5_m: f64) -> f64 {
     0.7 * t1_l5_m / asset.reference.thorax_length_m
 }

@@ -1,5 +1,5 @@
 //! Muscle wrapping over spheres (humeral head) and cylinders (ribcage), with collision detection
-//! first (dissertation eqs 3.3–3.7, MODEL.md §4.5).
+//! first (dissertation eqs 3.3–3.7, docs/model.md §4.5).
 //!
 //! In: the two free attachment points of a path segment, the obstacle in the lab frame, and the
 //! designated side. Out: either "no wrap" or the tangent points, the sampled arc and its exact
@@ -59,7 +59,7 @@ pub struct Wrap {
     /// Exact length from the first to the second attachment [m].
     pub length: f64,
     /// True when the path wraps on the side where the straight line passes (the short way);
-    /// false when the designated side makes it go round the other way (MODEL.md §4.5).
+    /// false when the designated side makes it go round the other way (docs/model.md §4.5).
     pub near_side: bool,
 }
 

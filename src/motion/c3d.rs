@@ -1,4 +1,4 @@
-//! C3D motion-capture files (MODEL.md §2.3), read through the `c3dio` crate into [`MarkerData`].
+//! C3D motion-capture files (docs/model.md §2.3), read through the `c3dio` crate into [`MarkerData`].
 //!
 //! - Markers are the 3-D points, named by `POINT:LABELS` (blank labels become `POINT<n>`,
 //!   1-based; duplicate labels are refused).

@@ -1,4 +1,4 @@
-//! Marker trajectories in a plain CSV layout (MODEL.md §2.3), read into [`MarkerData`].
+//! Marker trajectories in a plain CSV layout (docs/model.md §2.3), read into [`MarkerData`].
 //!
 //! # Layout
 //! ```text

@@ -78,7 +78,7 @@ pub enum MotionError {
     /// Too few frames to differentiate.
     #[error(
         "{file}: {frames} frame(s); at least {min} are needed (central differences need a \
-         neighbour on each side, MODEL.md §2.4)"
+         neighbour on each side, docs/model.md §2.4)"
     )]
     TooFewFrames {
         /// File path.

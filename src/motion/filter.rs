@@ -1,4 +1,4 @@
-//! Smoothing and differentiation of landmark trajectories (MODEL.md §2.4, dissertation §2.4.2,
+//! Smoothing and differentiation of landmark trajectories (docs/model.md §2.4, dissertation §2.4.2,
 //! eqs 2.1–2.2).
 //!
 //! # Low-pass filter
@@ -19,7 +19,7 @@
 //! nearly so; the first and last ~`f_s / f_c` samples are the least reliable.
 //!
 //! # Derivatives
-//! Central differences in the interior (MODEL.md §2.4):
+//! Central differences in the interior (docs/model.md §2.4):
 //! `ẋ_n = (x_{n+1} − x_{n−1}) / (2Δt)`, `ẍ_n = (x_{n+1} − 2x_n + x_{n−1}) / Δt²`.
 //! The first and last samples use explicit one-sided second-order differences:
 //! `ẋ_0 = (−3x_0 + 4x_1 − x_2) / (2Δt)`, `ẍ_0 = (2x_0 − 5x_1 + 4x_2 − x_3) / Δt²`
@@ -32,7 +32,7 @@ pub use super::error::FilterError;
 use super::{Motion, MotionError};
 use crate::math::Vec3;
 
-/// Default low-pass cut-off \[Hz\] (MODEL.md §2.4).
+/// Default low-pass cut-off \[Hz\] (docs/model.md §2.4).
 pub const DEFAULT_CUTOFF_HZ: f64 = 6.0;
 
 /// A 2nd-order Butterworth low-pass section (transposed direct form II):
@@ -212,7 +212,7 @@ pub fn second_derivative<T: Sample>(x: &[T], dt: f64) -> Result<Vec<T>, FilterEr
     Ok(d)
 }
 
-/// Low-pass filters every landmark of a motion with [`filtfilt`] (MODEL.md §2.4).
+/// Low-pass filters every landmark of a motion with [`filtfilt`] (docs/model.md §2.4).
 pub fn low_pass_motion(motion: &Motion, cutoff_hz: f64) -> Result<Motion, MotionError> {
     let mut out = motion.clone();
     for (name, traj) in &mut out.landmarks {

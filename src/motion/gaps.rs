@@ -1,4 +1,4 @@
-//! Gaps (missing samples) in marker trajectories (MODEL.md §2.4: "gaps … with a clear error or
+//! Gaps (missing samples) in marker trajectories (docs/model.md §2.4: "gaps … with a clear error or
 //! an explicit, reported interpolation; never invent data silently").
 //!
 //! [`fill_gaps`] fills interior gaps of at most `max_gap_frames` frames by linear interpolation

@@ -1,4 +1,4 @@
-//! Joint centres a marker set does not give directly (MODEL.md §2.3).
+//! Joint centres a marker set does not give directly (docs/model.md §2.3).
 //!
 //! In: a [`Motion`] with the acromion (`AC`) and the thorax landmarks, and the [`Model`] scaled
 //! to the subject. Out: the same motion with `HHC` added.
@@ -6,7 +6,7 @@
 //! **Decision** (the dissertation's regression is not published openly): the glenohumeral
 //! centre keeps the offset from the acromioclavicular joint that the model itself has with the
 //! arm hanging, expressed in the sternum frame. The sternum frame comes from SCJ (or IJ), C7 and
-//! L5/S1 as MODEL.md §4.1 says; without L5/S1 the lab vertical stands in for the trunk axis
+//! L5/S1 as docs/model.md §4.1 says; without L5/S1 the lab vertical stands in for the trunk axis
 //! (an upright seated subject), and this is reported.
 
 use crate::math::{Rot, Vec3};
@@ -28,7 +28,7 @@ pub enum HhcSource {
     },
 }
 
-/// The sternum frame (MODEL.md §4.1) from its origin (SCJ or IJ), C7 and L5/S1 (lab vertical
+/// The sternum frame (docs/model.md §4.1) from its origin (SCJ or IJ), C7 and L5/S1 (lab vertical
 /// without it): z cranial along L5/S1 → C7, y anterior from the spine to the sternum made
 /// perpendicular to z, x = y × z (right). `None` when the points are degenerate.
 pub fn sternum_frame(origin: &Vec3, c7: &Vec3, l5: Option<&Vec3>) -> Option<Rot> {

@@ -1,4 +1,4 @@
-//! From lab marker names to the model's landmarks (MODEL.md §2.3), and the joint centres that
+//! From lab marker names to the model's landmarks (docs/model.md §2.3), and the joint centres that
 //! follow from marker pairs.
 //!
 //! A [`LandmarkMap`] lists, for each model landmark, the marker names that may carry it, tried
@@ -16,10 +16,10 @@
 //! - `EJC` = midpoint of the epicondyles `EL` and `EM`;
 //! - `WJC` = midpoint of the styloids `RS` and `US`.
 //!
-//! A marker set with only a lateral epicondyle (MODEL.md §2.3 allows EJC "or lateral
+//! A marker set with only a lateral epicondyle (docs/model.md §2.3 allows EJC "or lateral
 //! epicondyle") is mapped explicitly in the config (`EJC = "RELB"`), never by a silent
 //! fallback. The glenohumeral centre (HHC) is estimated from the acromion and the thorax frame
-//! by the caller (MODEL.md §2.3, dissertation §3.2.1). `STRN` (Plug-in Gait: xiphoid process)
+//! by the caller (docs/model.md §2.3, dissertation §3.2.1). `STRN` (Plug-in Gait: xiphoid process)
 //! maps to `PX`, not to `IJ`, because it is ~15–20 cm below the jugular notch.
 
 use std::collections::BTreeMap;

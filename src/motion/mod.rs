@@ -1,4 +1,4 @@
-//! Motion input (MODEL.md §2.3–§2.4): landmark trajectories from files (TRC, C3D, CSV), the
+//! Motion input (docs/model.md §2.3–§2.4): landmark trajectories from files (TRC, C3D, CSV), the
 //! landmark map from lab marker names to model landmarks, gap handling, filtering and
 //! differentiation. Reach synthesis produces the same [`Motion`].
 //!
@@ -9,7 +9,7 @@
 //!      ── gaps::fill_gaps (explicit, reported) ──▶ MarkerData without gaps
 //!      ── landmarks::to_motion (LandmarkMap, EJC/WJC) ──▶ Motion
 //!      ── filter::low_pass_trajectory, filter::derivatives ──▶ smoothed positions, velocities,
-//!         accelerations (MODEL.md §2.4)
+//!         accelerations (docs/model.md §2.4)
 //! ```
 //!
 //! Every reader validates its input (see [`MarkerData::validate`]) and returns a

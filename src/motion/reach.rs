@@ -1,4 +1,4 @@
-//! Reach synthesis (MODEL.md §2.2–§2.3): a seated subject reaches from a home position to a
+//! Reach synthesis (docs/model.md §2.2–§2.3): a seated subject reaches from a home position to a
 //! target, holds, and returns; arm posture by inverse kinematics of the model's own chain.
 //!
 //! In: a [`Model`] (scaled to the subject), a [`Target`], [`ReachTiming`]. Out: a
@@ -39,7 +39,7 @@ pub const MAX_TORSO_LEAN_AWAY_DEG: f64 = 30.0;
 /// Inverse-kinematics tolerance on the grip position [m].
 pub const IK_TOLERANCE_M: f64 = 1e-6;
 
-/// A reach target (MODEL.md §2.2, dissertation §2.3.7).
+/// A reach target (docs/model.md §2.2, dissertation §2.3.7).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Target {
     /// Azimuth A [deg] from the sagittal plane, positive to the subject's right.
@@ -179,7 +179,7 @@ fn grip_of(model: &Model, poses: &BonePoses) -> Vec3 {
         .apply(&model.landmark(Bone::Hand, "grip").unwrap_or_default())
 }
 
-/// Inverse kinematics of the model's own chain (MODEL.md §2.3): the posture that puts the grip
+/// Inverse kinematics of the model's own chain (docs/model.md §2.3): the posture that puts the grip
 /// at `target` [m] with the torso leaning `torso.0` [rad] towards azimuth `torso.1` [rad], or
 /// `None` if the grip cannot get there.
 ///
@@ -386,7 +386,7 @@ fn reachable(model: &Model, target: &Vec3) -> bool {
     !matches!(lean_scan(model, target), LeanScan::Unreachable)
 }
 
-/// Maximum reach d_max [m] along the direction of `target` (MODEL.md §2.2).
+/// Maximum reach d_max [m] along the direction of `target` (docs/model.md §2.2).
 pub fn max_reach(model: &Model, target: &Target) -> f64 {
     let u = target.direction();
     let (mut lo, mut hi) = (0.05, 1.70);
@@ -422,7 +422,7 @@ fn min_jerk(s: f64) -> f64 {
     s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)
 }
 
-/// Synthesize a reach trial (MODEL.md §2.3).
+/// Synthesize a reach trial (docs/model.md §2.3).
 pub fn synthesize_reach(
     model: &Model,
     target: &Target,
@@ -632,7 +632,7 @@ pub fn landmark_motion(
     }
 }
 
-/// The dissertation's study grid (MODEL.md §2.2): 5 azimuths × 3 elevations × 2 distances,
+/// The dissertation's study grid (docs/model.md §2.2): 5 azimuths × 3 elevations × 2 distances,
 /// minus elevation 0 at azimuths −30° and 0° (occluded by the bench): 26 targets; with the three
 /// loads (0, 25, 50 %) these are the 78 unique reaches.
 pub fn dissertation_targets() -> Vec<Target> {

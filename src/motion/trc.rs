@@ -1,4 +1,4 @@
-//! OpenSim / Motion Analysis TRC marker files (MODEL.md §2.3): read into [`MarkerData`], write
+//! OpenSim / Motion Analysis TRC marker files (docs/model.md §2.3): read into [`MarkerData`], write
 //! from [`MarkerData`] or a [`Motion`](super::Motion) (via `MarkerData::from(&motion)`).
 //!
 //! The layout, tab-separated, as OpenSim's `TRCFileAdapter` writes it:

@@ -1,5 +1,5 @@
-//! What an evaluation gives: the solved state of each frame ([`FrameResult`], MODEL.md §5.6),
-//! the per-trial summaries ([`TrialSummary`], MODEL.md §8) and the whole [`Evaluation`].
+//! What an evaluation gives: the solved state of each frame ([`FrameResult`], docs/model.md §5.6),
+//! the per-trial summaries ([`TrialSummary`], docs/model.md §8) and the whole [`Evaluation`].
 //!
 //! In: the solved frames, the inverse dynamics and the trial. Out: the summaries (peak and
 //! hold-window nMFP, torque summaries, effort by eqs 7 and 8, frames not solved).
@@ -18,7 +18,7 @@ use crate::solve::{ForceProblem, SolveStatus, SolverKind};
 
 use super::trial::{MotionSource, Trial};
 
-/// The solved state of one frame (MODEL.md §5.6).
+/// The solved state of one frame (docs/model.md §5.6).
 #[derive(Clone, Debug, PartialEq)]
 pub struct FrameResult {
     /// The 60 unknowns (ordering in [`crate::equilibrium`]).
@@ -38,7 +38,7 @@ pub struct FrameResult {
     pub solver: SolverKind,
 }
 
-/// Per-trial summaries (MODEL.md §8).
+/// Per-trial summaries (docs/model.md §8).
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct TrialSummary {
     /// Hand load [kg].
@@ -60,7 +60,7 @@ pub struct TrialSummary {
     /// Peak nMFP per element over the trial (solved frames; NaN, written as null, when no frame
     /// is solved).
     pub peak_nmfp: Vec<f64>,
-    /// Mean nMFP per element in the hold window (midpoint ± 0.5 s; MODEL.md §7).
+    /// Mean nMFP per element in the hold window (midpoint ± 0.5 s; docs/model.md §7).
     pub hold_nmfp: Vec<f64>,
 }
 
@@ -87,7 +87,7 @@ pub struct Evaluation {
     pub fmax_n: Vec<f64>,
 }
 
-/// The loads the muscles must balance in one frame (MODEL.md §5.2 right-hand side).
+/// The loads the muscles must balance in one frame (docs/model.md §5.2 right-hand side).
 pub(super) fn external_loads(l: &crate::dynamics::FrameLoads) -> ExternalLoads {
     ExternalLoads {
         shoulder_force: l.shoulder.force_lab,
@@ -96,7 +96,7 @@ pub(super) fn external_loads(l: &crate::dynamics::FrameLoads) -> ExternalLoads {
     }
 }
 
-/// One frame's [`FrameResult`] from its solution (MODEL.md §5.6).
+/// One frame's [`FrameResult`] from its solution (docs/model.md §5.6).
 pub(super) fn frame_result(
     problem: &ForceProblem,
     system: &GeometrySystem,
@@ -134,10 +134,10 @@ pub(super) fn frame_result(
     }
 }
 
-/// The per-trial summaries of solved `frames` (MODEL.md §8) and the force bound F_max of each
-/// element [N]: peak nMFP over the solved frames, the hold-window mean nMFP (MODEL.md §7; NaN
+/// The per-trial summaries of solved `frames` (docs/model.md §8) and the force bound F_max of each
+/// element [N]: peak nMFP over the solved frames, the hold-window mean nMFP (docs/model.md §7; NaN
 /// where a frame in the window is not solved), the torque summaries, and effort by eqs 7 and 8
-/// for a synthesized reach (MODEL.md §6).
+/// for a synthesized reach (docs/model.md §6).
 pub fn summarise(
     model: &Model,
     trial: &Trial,
@@ -178,7 +178,7 @@ pub fn summarise(
             hold_mean(times_s, &v).unwrap_or(f64::NAN)
         })
         .collect();
-    // Effort (MODEL.md §6) needs the target: synthesized reaches only.
+    // Effort (docs/model.md §6) needs the target: synthesized reaches only.
     let effort = match (&trial.source, &target_point) {
         (MotionSource::Reach { target, .. }, Some(tp)) => {
             let e = EffortInputs::from_trial(

@@ -1,4 +1,4 @@
-//! One trial through every stage (MODEL.md §0): motion → geometry → inverse dynamics →
+//! One trial through every stage (docs/model.md §0): motion → geometry → inverse dynamics →
 //! equilibrium system → muscle forces → summaries, with stage caching so that changing ϑ or a
 //! bound re-runs only the solve, and changing the load re-runs dynamics and the solve.
 //!
@@ -83,7 +83,7 @@ pub struct Pipeline {
     pub parallel: bool,
     /// Frames per warm-start chunk: the frames of a trial are cut into consecutive chunks of
     /// this many, each solved in time order with the fast solver warm-started from the
-    /// previous frame (MODEL.md §5.5: "the previous frame's solution may seed the next") and
+    /// previous frame (docs/model.md §5.5: "the previous frame's solution may seed the next") and
     /// its first frame cold. Chunks are the unit of parallel work, and they do not depend on
     /// the number of threads, so parallel, serial and browser results are identical.
     pub warm_start_chunk: usize,

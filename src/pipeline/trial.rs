@@ -18,7 +18,7 @@ use crate::motion::Motion;
 /// Where a trial's motion comes from.
 #[derive(Clone, Debug, PartialEq)]
 pub enum MotionSource {
-    /// A synthesized reach (MODEL.md §2.3).
+    /// A synthesized reach (docs/model.md §2.3).
     Reach {
         /// Target.
         target: Target,

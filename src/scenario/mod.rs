@@ -59,7 +59,7 @@ impl Default for MotionOptions {
 pub struct Scenario {
     /// Subject (a preset, possibly edited).
     pub subject: Subject,
-    /// Target of the synthesized reach (MODEL.md §2.2); kept while a motion file is open, so
+    /// Target of the synthesized reach (docs/model.md §2.2); kept while a motion file is open, so
     /// that closing the file returns to it.
     pub target: Target,
     /// A motion file (TRC, C3D, CSV) instead of the synthesized reach.
@@ -68,17 +68,17 @@ pub struct Scenario {
     pub motion_options: MotionOptions,
     /// Hand load.
     pub load: Load,
-    /// Stability multiplier ϑ (MODEL.md §5.4).
+    /// Stability multiplier ϑ (docs/model.md §5.4).
     pub theta: f64,
-    /// Objective (MODEL.md §5.5).
+    /// Objective (docs/model.md §5.5).
     pub objective: ObjectiveKind,
     /// Disabled elements, by Appendix F number − 1 (length 38).
     pub disabled: Vec<bool>,
-    /// Every muscle bound scaled by this factor (MODEL.md §5.3).
+    /// Every muscle bound scaled by this factor (docs/model.md §5.3).
     pub bound_scale: f64,
     /// Solve against the dynamic loads (false: the static ones).
     pub dynamic: bool,
-    /// Clavicle α_c form of the rhythm (MODEL.md §4.3).
+    /// Clavicle α_c form of the rhythm (docs/model.md §4.3).
     pub alpha_c: AlphaCForm,
     /// Muscle force solver.
     pub solver: SolverKind,
@@ -176,7 +176,7 @@ impl Scenario {
         Ok(())
     }
 
-    /// The muscle model parameters (MODEL.md §5.3–§5.5) for this subject and these edits.
+    /// The muscle model parameters (docs/model.md §5.3–§5.5) for this subject and these edits.
     pub fn params(&self) -> Result<SystemParameters, ScenarioError> {
         let mut p = SystemParameters::for_strength(self.subject.strength_nm);
         p.stability_multiplier = self.theta;

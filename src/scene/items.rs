@@ -93,7 +93,7 @@ pub(super) fn bones(src: &SceneSource, geo: &GeometryFrame, out: &mut ItemList) 
     }
 }
 
-/// Each muscle element's wrapped path (MODEL.md §4.4–4.5) as a tube coloured by
+/// Each muscle element's wrapped path (docs/model.md §4.4–4.5) as a tube coloured by
 /// `options.colour_by` over `range` (grey in an unsolved frame `f`), and its label.
 pub(super) fn muscles(
     src: &SceneSource,
@@ -196,7 +196,7 @@ pub(super) fn joint_centres(m: &Model, geo: &GeometryFrame, out: &mut ItemList) 
 }
 
 /// The GH stability cone — the octagonal pyramid spanned by the eight directions
-/// S_j = n_g + ϑ r_j d_j (MODEL.md §5.4) — and, in a solved frame, the contact force as an
+/// S_j = n_g + ϑ r_j d_j (docs/model.md §5.4) — and, in a solved frame, the contact force as an
 /// arrow from its apex.
 pub(super) fn contact_force(
     src: &SceneSource,

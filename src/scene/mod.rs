@@ -7,11 +7,11 @@
 //! frame (or a time) and [`SceneOptions`]. Out: [`Scene`].
 //!
 //! - Bones: procedural meshes from the model's own landmarks ([`bones`]), or user meshes.
-//! - Muscles: each element's wrapped path (MODEL.md §4.4–4.5) as a tube, coloured by
+//! - Muscles: each element's wrapped path (docs/model.md §4.4–4.5) as a tube, coloured by
 //!   [`ColourSource`] through a [`Colormap`] (nMFP, dissertation eq 4.2, by default).
 //! - Wrapping surfaces (translucent), joint centres (drawn through bone), the GH contact force as
 //!   an arrow inside the stability cone (the octagonal pyramid spanned by the eight directions
-//!   S_j = n_g + ϑ r_j d_j of MODEL.md §5.4), the hand load, the target, a floor grid.
+//!   S_j = n_g + ϑ r_j d_j of docs/model.md §5.4), the hand load, the target, a floor grid.
 //!
 //! Files: [`build`] here; the scene's types and palette in `types.rs`; one function per kind of item in `items.rs`;
 //! what the trial gives (frame at a time, muscle values, colour ranges, bounds) in `trial.rs`;

@@ -1,4 +1,4 @@
-//! The adapter to the Clarabel interior-point solver (MODEL.md §5.5): the reference solver.
+//! The adapter to the Clarabel interior-point solver (docs/model.md §5.5): the reference solver.
 //!
 //! In: a validated [`ForceProblem`] and its [`Scaling`]. Out: a [`Solution`] with the optimum
 //! (polished when asked), Clarabel's status mapped to [`SolveStatus`] and the equality

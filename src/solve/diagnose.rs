@@ -1,4 +1,4 @@
-//! Infeasibility diagnosis (MODEL.md §5.5: "report it per frame with the reason (which
+//! Infeasibility diagnosis (docs/model.md §5.5: "report it per frame with the reason (which
 //! equilibrium rows cannot be met), never a silent zero").
 //!
 //! In: a problem the main solve could not solve, with its [`Scaling`]. Out: the equality rows

@@ -1,4 +1,4 @@
-//! Force distribution as a generic convex program (MODEL.md §5.5; dissertation §3.2.3), and the
+//! Force distribution as a generic convex program (docs/model.md §5.5; dissertation §3.2.3), and the
 //! solvers that run it.
 //!
 //! In: a [`ForceProblem`]: an `m × n` equality system `a x = b`, bounds `lower ≤ x ≤ upper`

@@ -1,4 +1,4 @@
-//! The generic force problem: `A x = b`, `lower ≤ x ≤ upper`, a convex objective (MODEL.md §5).
+//! The generic force problem: `A x = b`, `lower ≤ x ≤ upper`, a convex objective (docs/model.md §5).
 //!
 //! In: a dense `m × n` system, bounds and an [`Objective`]. Out: a validated problem whose
 //! objective can be evaluated (value, gradient, Hessian diagonal) by the solver, the KKT check
@@ -41,7 +41,7 @@ pub enum SolveError {
     },
 }
 
-/// The objective of the muscle force prediction (MODEL.md §5.5). Unknowns not listed carry no
+/// The objective of the muscle force prediction (docs/model.md §5.5). Unknowns not listed carry no
 /// cost (joint contact forces, stability coefficients).
 #[derive(Clone, Debug, PartialEq)]
 pub enum Objective {
@@ -93,7 +93,7 @@ impl Objective {
     }
 }
 
-/// One frame's force distribution problem (MODEL.md §5):
+/// One frame's force distribution problem (docs/model.md §5):
 /// minimise the [`Objective`] subject to `a · x = b` and `lower ≤ x ≤ upper`.
 ///
 /// For the shoulder model `a` is the 22 × 60 equilibrium matrix of §5.2, `x` the 60 unknowns of

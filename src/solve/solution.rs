@@ -1,4 +1,4 @@
-//! The solver-neutral result and settings of a solve (MODEL.md §5.5), shared by every solver.
+//! The solver-neutral result and settings of a solve (docs/model.md §5.5), shared by every solver.
 //!
 //! In: nothing. Out: [`SolveOptions`] (which solver, tolerances, polishing, diagnosis), the
 //! [`Solution`] of one frame with its [`SolveStatus`], [`SolverKind`] and, for an infeasible

@@ -105,7 +105,7 @@ pub fn small_problem(seed: u64, objective_power: u32) -> (ForceProblem, DVector<
     )
 }
 
-/// A random 22 × 60 problem shaped like the shoulder system of MODEL.md §5: unknowns 0–37
+/// A random 22 × 60 problem shaped like the shoulder system of docs/model.md §5: unknowns 0–37
 /// muscles (cubic stress, bounds [0, 88·PCSA], PCSA 1–25 cm²), 38–40 ligaments (fixed 0),
 /// 41–49 GH/AC/SC contact components (free), 50–51 scapulothoracic (≥ 0), 52–59 stability
 /// coefficients (≥ 0). Rows: 0 elbow, 1–3/4–6 humerus force/torque, 7–9/10–12 scapula,
@@ -176,7 +176,7 @@ pub fn shoulder_shaped(seed: u64) -> ForceProblem {
         upper[j] = 88.0 * pcsa[j];
     }
     for u in upper.iter_mut().take(41).skip(38) {
-        *u = 0.0; // ligaments, inactive (MODEL.md §4.6)
+        *u = 0.0; // ligaments, inactive (docs/model.md §4.6)
     }
     for l in lower.iter_mut().take(50).skip(41) {
         *l = f64::NEG_INFINITY;

@@ -1,5 +1,5 @@
 //! The four elements with no open model data (omohyoid, sternocleidomastoid, sternohyoid,
-//! subclavius; MODEL.md §10: "place them by anatomy on the reference bones and take PCSA from a
+//! subclavius; docs/model.md §10: "place them by anatomy on the reference bones and take PCSA from a
 //! cited table; mark them as estimated").
 //!
 //! In: the element number, the [`Frames`], the clavicle and scapula meshes, IJ. Out: the path,

@@ -1,4 +1,4 @@
-//! The project's segment frames (MODEL.md §4.1) built on the DAS4 reference body, and the
+//! The project's segment frames (docs/model.md §4.1) built on the DAS4 reference body, and the
 //! landmarks read off it: thorax, clavicle, scapula (markers corrected onto the bone, SOURCE.md
 //! defects 1–2), humerus, forearm (carrying angle removed) and hand.
 //!
@@ -169,7 +169,7 @@ impl Skeleton {
 
         let ac_in_scapula = Vec3::from(DAS3_AC_IN_SCAPULA);
         let scapula = scapula_points(look, meshes)?;
-        // Scapula frame (MODEL.md §4.1): origin ACJ, +x to AI, superior angle in the first
+        // Scapula frame (docs/model.md §4.1): origin ACJ, +x to AI, superior angle in the first
         // quadrant.
         let scapula_in_das =
             crate::math::frame_from_points(&ac_in_scapula, &scapula.ai, &scapula.sa)

@@ -1,4 +1,4 @@
-//! The bones' landmark tables and frame descriptions of the asset (MODEL.md §4.1), with a note
+//! The bones' landmark tables and frame descriptions of the asset (docs/model.md §4.1), with a note
 //! on every landmark that is not a DAS4 marker as it is.
 //!
 //! In: the [`Skeleton`] and L5/S1 (from the reference body size). Out: the asset's [`Bones`],

@@ -1,4 +1,4 @@
-//! The scapulothoracic contact points and the ligaments (MODEL.md §4.6), placed by anatomy on
+//! The scapulothoracic contact points and the ligaments (docs/model.md §4.6), placed by anatomy on
 //! the reference bones (estimated) and inactive in the optimisation.
 //!
 //! In: the [`Skeleton`] and the elements (the supraspinatus insertion). Out: the asset's

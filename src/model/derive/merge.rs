@@ -1,4 +1,4 @@
-//! Merging DAS4 muscle elements into one Dickerson element (MODEL.md §10): the members' paths
+//! Merging DAS4 muscle elements into one Dickerson element (docs/model.md §10): the members' paths
 //! moved into the segment frames, oriented proximal → distal, and averaged point by point with
 //! their maximum isometric forces as weights.
 //!

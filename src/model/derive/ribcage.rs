@@ -1,4 +1,4 @@
-//! The ribcage wrap cylinder (MODEL.md §4.5): a vertical circle fitted to the DAS4 thorax
+//! The ribcage wrap cylinder (docs/model.md §4.5): a vertical circle fitted to the DAS4 thorax
 //! ellipsoid over its posterolateral wall, kept clear of the serratus rib attachments.
 //!
 //! In: the ellipsoid `serr_ant` (DAS thorax coordinates), the elements (their thorax points on

@@ -1,4 +1,4 @@
-//! The wrap objects (MODEL.md §4.5, dissertation eq 3.3): the deltoid and rotator-cuff spheres
+//! The wrap objects (docs/model.md §4.5, dissertation eq 3.3): the deltoid and rotator-cuff spheres
 //! about the GH centre, the ribcage cylinder, the elbow cylinder; and which element wraps over
 //! which, on which side.
 //!
@@ -81,7 +81,7 @@ pub(super) fn wraps(
     wraps
 }
 
-/// Which elements wrap, and over which side (MODEL.md §4.5). Sides are directions in the wrap
+/// Which elements wrap, and over which side (docs/model.md §4.5). Sides are directions in the wrap
 /// bone's frame: humerus (+x distal, +y anterior, +z lateral) or thorax (+x right, +y anterior).
 pub(super) fn designated_wrap(number: usize) -> (Option<&'static str>, Option<[f64; 3]>) {
     match number {

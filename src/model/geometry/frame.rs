@@ -1,4 +1,4 @@
-//! One frame's muscle paths (MODEL.md §4.5, dissertation eqs 3.3–3.7): each element's
+//! One frame's muscle paths (docs/model.md §4.5, dissertation eqs 3.3–3.7): each element's
 //! polyline from origin to insertion, wrapped over its surface, with its length; the
 //! force-on-bodies rule that turns a path into loads on the bones; and everything the geometry
 //! model computes for one frame ([`GeometryFrame`]).
@@ -118,7 +118,7 @@ impl BodyLoad {
 }
 
 impl MusclePath {
-    /// The force-on-bodies rule (MODEL.md §4.5): for consecutive points p_k on body A and
+    /// The force-on-bodies rule (docs/model.md §4.5): for consecutive points p_k on body A and
     /// p_k+1 on body B ≠ A, unit tension pulls A at p_k towards p_k+1 and B at p_k+1 towards
     /// p_k. Consecutive points on one body are internal. Indexed by [`Bone::index`].
     pub fn body_loads(&self) -> [BodyLoad; 6] {

@@ -1,4 +1,4 @@
-//! The geometry model of one frame (dissertation §3.2.1, MODEL.md §4): posture → bone poses
+//! The geometry model of one frame (dissertation §3.2.1, docs/model.md §4): posture → bone poses
 //! (rhythm, ribcage constraint) → 38 muscle paths with wrapping → lengths, lines of action,
 //! moment arms, and the force each path applies to each body.
 //!
@@ -21,7 +21,7 @@ use crate::model::rhythm::{DickersonRhythm, Girdle, ShoulderRhythm};
 pub struct Model {
     /// The unscaled asset.
     pub asset: ModelAsset,
-    /// Uniform scale factor (subject over reference; MODEL.md §4.2).
+    /// Uniform scale factor (subject over reference; docs/model.md §4.2).
     pub scale: f64,
     /// The 38 elements, scaled.
     pub elements: Vec<Element>,
@@ -178,7 +178,7 @@ impl Model {
             .fold(0.0, f64::max)
     }
 
-    /// MODEL.md §4.3: adjust the scapular Euler angles in sequence (α, then β, then γ) by the
+    /// docs/model.md §4.3: adjust the scapular Euler angles in sequence (α, then β, then γ) by the
     /// smallest change that brings both angles of the scapula outside the ribcage.
     fn apply_ribcage_constraint(
         &self,
@@ -337,7 +337,7 @@ impl Model {
     }
 }
 
-/// Segment frames of MODEL.md §4.1 in the lab, for reports: (name, lab_from_segment).
+/// Segment frames of docs/model.md §4.1 in the lab, for reports: (name, lab_from_segment).
 pub fn segment_frames(model: &Model, poses: &BonePoses) -> Vec<(&'static str, Pose)> {
     let th = poses.get(Bone::Thorax);
     // Torso frame: the sternum frame tilted about +x so that its xy plane contains C7/T1.

@@ -1,4 +1,4 @@
-//! Posture from angles (MODEL.md §2.3 "angle-defined manner"): the humerus Euler angles in the
+//! Posture from angles (docs/model.md §2.3 "angle-defined manner"): the humerus Euler angles in the
 //! sternum frame, elbow flexion, forearm rotation and torso lean, with the ranges the model
 //! covers.
 //!
@@ -7,7 +7,7 @@
 
 use crate::math::{deg, Euler321};
 
-/// Posture from angles (MODEL.md §2.3 "angle-defined manner").
+/// Posture from angles (docs/model.md §2.3 "angle-defined manner").
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Posture {
     /// Humerus orientation in the sternum frame, Euler (3, −2, 1) [rad]: α plane of elevation

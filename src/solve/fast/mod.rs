@@ -1,7 +1,7 @@
-//! A primal–dual interior-point solver specialised to the force problem (MODEL.md §5.5),
+//! A primal–dual interior-point solver specialised to the force problem (docs/model.md §5.5),
 //! warm-started from the previous frame.
 //!
-//! In: a validated [`ForceProblem`] (for the shoulder the 22 × 60 system of MODEL.md §5.2 with
+//! In: a validated [`ForceProblem`] (for the shoulder the 22 × 60 system of docs/model.md §5.2 with
 //! the bounds of §5.3 and a separable objective of §5.5). Out: the same [`Solution`] as the
 //! Clarabel adapter, with [`Solution::solver`] = [`SolverKind::Fast`], or `None` when the method
 //! does not converge.
@@ -54,7 +54,7 @@
 //!
 //! # Warm start
 //! An [`Engine`] keeps the last solution (`x`, `y`, `z_l`, `z_u`, in the problem's units;
-//! MODEL.md §5.5: "the previous frame's solution may seed the next"). The next solve of a
+//! docs/model.md §5.5: "the previous frame's solution may seed the next"). The next solve of a
 //! problem with the same structure (same unknowns fixed, free and bounded) first runs the
 //! polishing Newton method from it directly — the previous frame's active set is almost always
 //! this frame's, so two to four Newton steps give this frame's KKT point. When that does not

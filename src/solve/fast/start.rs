@@ -1,6 +1,6 @@
 //! Starting points of the fast solver (module docs of `fast/`, "Warm start"): the cold start
 //! inside the bounds, and the warm start from the previous frame's solution, which is kept in
-//! the problem's units so that a new scaling does not invalidate it (MODEL.md §5.5: "the
+//! the problem's units so that a new scaling does not invalidate it (docs/model.md §5.5: "the
 //! previous frame's solution may seed the next").
 //!
 //! In: a [`Structure`] and, for the warm start, the saved [`WarmStart`]. Out: a starting
