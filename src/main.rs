@@ -53,21 +53,44 @@ enum Command {
     DeriveAsset(cli::derive_asset::DeriveAssetArgs),
 }
 
+/// The exit statuses are documented in `cli/mod.rs` (and the README): 0 done, 1 finished with
+/// frames not solved, 2 error, 141 standard output closed.
 fn main() -> ExitCode {
     match run() {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(status) => ExitCode::from(status.code()),
+        Err(e) if cli::is_broken_pipe(&e) => ExitCode::from(cli::EXIT_BROKEN_PIPE),
         Err(e) => {
-            eprintln!("error: {e:#}");
-            ExitCode::from(2)
+            eprintln!("error: {}", one_cause_each(&e));
+            ExitCode::from(cli::EXIT_ERROR)
         }
     }
 }
 
-fn run() -> Result<()> {
+/// The error and its causes, each once: a cause that a message already quotes (`…: No such
+/// file or directory (os error 2)`) is not repeated.
+fn one_cause_each(e: &anyhow::Error) -> String {
+    let mut text = String::new();
+    for cause in e.chain() {
+        let c = cause.to_string();
+        if text.contains(&c) {
+            continue;
+        }
+        if !text.is_empty() {
+            text.push_str(": ");
+        }
+        text.push_str(&c);
+    }
+    text
+}
+
+fn run() -> Result<cli::Status> {
     let cli = Cli::parse();
     match cli.command {
         #[cfg(feature = "gui")]
-        None => Ok(shoulderlab::app::run_native()?),
+        None => {
+            shoulderlab::app::run_native()?;
+            Ok(cli::Status::Done)
+        }
         #[cfg(not(feature = "gui"))]
         None => {
             eprintln!(
@@ -87,7 +110,7 @@ fn run() -> Result<()> {
         Some(Command::Render(a)) => cli::render::render(&a),
         Some(Command::FitEffort(a)) => cli::fit_effort::fit_effort(&a),
         Some(Command::Describe(a)) => cli::describe::describe(&a),
-        Some(Command::Evaluate(a)) => cli::evaluate::evaluate(&a),
+        Some(Command::Evaluate(a)) => cli::evaluate::evaluate_cmd(&a),
         #[cfg(feature = "derive")]
         Some(Command::DeriveAsset(a)) => cli::derive_asset::derive(&a),
     }

@@ -25,15 +25,17 @@ pub struct DeriveAssetArgs {
     pub force: bool,
 }
 
-pub fn derive(a: &DeriveAssetArgs) -> Result<()> {
+pub fn derive(a: &DeriveAssetArgs) -> Result<super::Status> {
     let dir = match a.reference.clone().or_else(default_reference_dir) {
         Some(d) => d,
         None => bail!("no reference data: pass --reference DIR (the shared/reference folder)"),
     };
+    let writer = Writer::new(a.force);
+    writer.check(&a.out)?;
+    writer.check(&a.meshes_out)?;
     let asset = derive_asset(&dir)?;
     asset.validate("derived asset")?;
     let meshes = derive_bone_meshes(&dir)?;
-    let writer = Writer::new(a.force);
     writer.write(&a.out, asset.to_toml_string().as_bytes())?;
     let bytes = meshes.encode();
     writer.write(&a.meshes_out, &bytes)?;
@@ -45,5 +47,5 @@ pub fn derive(a: &DeriveAssetArgs) -> Result<()> {
         meshes.triangle_count(),
         bytes.len()
     );
-    Ok(())
+    Ok(super::Status::Done)
 }

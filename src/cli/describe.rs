@@ -22,7 +22,7 @@ pub struct DescribeArgs {
     pub splice: Option<PathBuf>,
 }
 
-pub fn describe(a: &DescribeArgs) -> Result<()> {
+pub fn describe(a: &DescribeArgs) -> Result<super::Status> {
     let asset = ModelAsset::default_asset()?;
     let text = match (&a.splice, a.markdown) {
         (Some(doc), _) => {
@@ -37,6 +37,6 @@ pub fn describe(a: &DescribeArgs) -> Result<()> {
             describe::system_table()
         ),
     };
-    print!("{text}");
-    Ok(())
+    super::say!(super::Console::stdout(), "{}", text.trim_end())?;
+    Ok(super::Status::Done)
 }

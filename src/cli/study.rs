@@ -25,7 +25,8 @@ pub struct StudyArgs {
     /// Stability multipliers ϑ, comma-separated.
     #[arg(long, value_delimiter = ',', default_value = "1.0")]
     pub theta: Vec<f64>,
-    /// Output CSV (one row per trial; schema in `shoulderlab::export::study`).
+    /// Output CSV (one row per trial; schema in `shoulderlab::export::study`; `-`: standard
+    /// output, the summary then on standard error).
     #[arg(long)]
     pub out: PathBuf,
     /// Overwrite an existing output.
@@ -36,7 +37,7 @@ pub struct StudyArgs {
     pub solver: String,
 }
 
-pub fn study(a: &StudyArgs) -> Result<()> {
+pub fn study(a: &StudyArgs) -> Result<super::Status> {
     if a.grid != "dissertation" {
         bail!("--grid {:?}: only `dissertation` is available", a.grid);
     }
@@ -57,19 +58,30 @@ pub fn study(a: &StudyArgs) -> Result<()> {
         )
         .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
-    let mut out = study_header().join(",");
+    let header = study_header();
+    let unsolved_col = header.iter().position(|h| h == "infeasible_frames");
+    let mut unsolved = 0usize;
+    let mut out = header.join(",");
     out.push('\n');
     let started = std::time::Instant::now();
     for row in dissertation_study(&subjects, &a.theta, solver, &|| bar.inc(1))? {
+        unsolved += unsolved_col
+            .and_then(|c| row.get(c))
+            .and_then(|v| v.parse::<usize>().ok())
+            .unwrap_or(0);
         out.push_str(&row.join(","));
         out.push('\n');
     }
     bar.finish_and_clear();
     writer.write(&a.out, out.as_bytes())?;
-    println!(
+    super::say!(
+        super::Console::new(shoulderlab::export::write::is_stdout(&a.out)),
         "{total} trials in {:.1} s; wrote {}",
         started.elapsed().as_secs_f64(),
         a.out.display()
-    );
-    Ok(())
+    )?;
+    if unsolved > 0 {
+        eprintln!("warning: {unsolved} frames not solved over the grid (column infeasible_frames)");
+    }
+    Ok(super::Status::unsolved(unsolved))
 }
