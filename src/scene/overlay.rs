@@ -157,6 +157,29 @@ pub fn draw_legend(img: &mut RgbaImage, legend: &Legend) {
     }
 }
 
+/// `text` broken at spaces into lines no wider than `max_px` at `scale` (a word longer than that
+/// stays whole on its own line).
+fn wrap_text(text: &str, max_px: u32, scale: u32) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    let mut current = String::new();
+    for word in text.split(' ') {
+        let candidate = if current.is_empty() {
+            word.to_string()
+        } else {
+            format!("{current} {word}")
+        };
+        if text_width(&candidate, scale) <= max_px || current.is_empty() {
+            current = candidate;
+        } else {
+            lines.push(std::mem::replace(&mut current, word.to_string()));
+        }
+    }
+    if !current.is_empty() {
+        lines.push(current);
+    }
+    lines
+}
+
 /// Draw the legend, the frame's time, any warnings and (when the scene has them) the labels.
 pub fn annotate(img: &mut RgbaImage, scene: &Scene) {
     let scale = if img.height >= 600 { 2 } else { 1 };
@@ -172,15 +195,23 @@ pub fn annotate(img: &mut RgbaImage, scene: &Scene) {
         scale,
         ink,
     );
-    for (k, w) in scene.warnings.iter().enumerate() {
-        draw_text(
-            img,
-            10 * s,
-            10 * s + k as i64 * 10 * s,
-            w,
-            scale,
-            [180, 30, 30, 255],
-        );
+    // Warnings top left, wrapped to the width the legend leaves free, one line under another.
+    let title_w = i64::from(text_width(&scene.legend.title, scale));
+    let legend_left = (i64::from(img.width) - 10 * s - title_w.max(42 * s)).max(0);
+    let free = (legend_left - 20 * s).max(60 * s) as u32;
+    let mut line = 0;
+    for w in &scene.warnings {
+        for part in wrap_text(w, free, scale) {
+            draw_text(
+                img,
+                10 * s,
+                10 * s + line * 10 * s,
+                &part,
+                scale,
+                [180, 30, 30, 255],
+            );
+            line += 1;
+        }
     }
     let (w, h) = (img.width as f32, img.height as f32);
     for label in &scene.labels {
@@ -195,6 +226,14 @@ pub fn annotate(img: &mut RgbaImage, scene: &Scene) {
 mod tests {
     use super::*;
     use crate::scene::Colormap;
+
+    #[test]
+    fn warnings_wrap_to_the_width_they_are_given() {
+        let lines = wrap_text("FRAME 88 WAS NOT SOLVED: THE ELBOW ROW", 60, 1);
+        assert!(lines.len() > 1, "{lines:?}");
+        assert!(lines.iter().all(|l| text_width(l, 1) <= 60 || !l.contains(' ')));
+        assert_eq!(lines.join(" "), "FRAME 88 WAS NOT SOLVED: THE ELBOW ROW");
+    }
 
     #[test]
     fn text_marks_pixels_and_legend_shows_the_map() {
