@@ -231,7 +231,9 @@ mod tests {
     fn warnings_wrap_to_the_width_they_are_given() {
         let lines = wrap_text("FRAME 88 WAS NOT SOLVED: THE ELBOW ROW", 60, 1);
         assert!(lines.len() > 1, "{lines:?}");
-        assert!(lines.iter().all(|l| text_width(l, 1) <= 60 || !l.contains(' ')));
+        assert!(lines
+            .iter()
+            .all(|l| text_width(l, 1) <= 60 || !l.contains(' ')));
         assert_eq!(lines.join(" "), "FRAME 88 WAS NOT SOLVED: THE ELBOW ROW");
     }
 
