@@ -47,16 +47,7 @@ fn main() {
         let poses: Vec<_> = tr.postures.iter().map(|p| model.pose(p).0).collect();
         let mut worst = String::new();
         for bone in [Bone::Thorax, Bone::Humerus, Bone::Forearm, Bone::Hand] {
-            let ang: Vec<f64> = poses
-                .windows(2)
-                .map(|w| {
-                    let r = w[0].get(bone).rot.transpose() * w[1].get(bone).rot;
-                    ((r.trace() - 1.0) / 2.0)
-                        .clamp(-1.0, 1.0)
-                        .acos()
-                        .to_degrees()
-                })
-                .collect();
+            let ang = shoulderlab::motion::reach::bone_turns_deg(&poses, bone);
             let reach: Vec<f64> = ang
                 .iter()
                 .zip(&tr.phases[1..])

@@ -5,7 +5,8 @@
 //! posture passes.
 
 use crate::math::Vec3;
-use crate::model::geometry::Posture;
+use crate::model::asset::Bone;
+use crate::model::geometry::{BonePoses, Posture};
 
 /// Comfortable minimum elbow flexion at the hold [deg]. The torso leans only as far as it must
 /// to keep the hold's elbow flexion at or above it (up to [`MAX_TORSO_LEAN_DEG`]); only beyond
@@ -70,4 +71,20 @@ pub fn axial_rotation(p: &Posture) -> f64 {
     let c = x0.dot(&x).max(-1.0 + 1e-9);
     let z_ref = z0 + v.cross(&z0) + v.cross(&v.cross(&z0)) / (1.0 + c);
     z_ref.cross(&z).dot(&x).atan2(z_ref.dot(&z))
+}
+
+/// How far `bone` turns between consecutive frames of `poses` [deg]: the angle of the relative
+/// rotation `R_kᵀ R_{k+1}` (not Euler angles, which gimbal-lock), one value per pair of frames.
+/// The acceptance of the reach synthesis compares it with its mean over the reach phase.
+pub fn bone_turns_deg(poses: &[BonePoses], bone: Bone) -> Vec<f64> {
+    poses
+        .windows(2)
+        .map(|w| {
+            let r = w[0].get(bone).rot.transpose() * w[1].get(bone).rot;
+            ((r.trace() - 1.0) / 2.0)
+                .clamp(-1.0, 1.0)
+                .acos()
+                .to_degrees()
+        })
+        .collect()
 }

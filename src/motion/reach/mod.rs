@@ -32,7 +32,7 @@ pub use grid::{dissertation_targets, grid_targets, DISSERTATION_LOADS_PCT};
 pub use landmarks::{landmark_motion, MOTION_LANDMARKS};
 pub use lean::{home_point, max_reach, reach_posture};
 pub use limits::{
-    axial_rotation, within_ranges, AXIAL_ROTATION_RANGE_DEG, COMFORT_ELBOW_MIN_DEG,
+    axial_rotation, bone_turns_deg, within_ranges, AXIAL_ROTATION_RANGE_DEG, COMFORT_ELBOW_MIN_DEG,
     ELBOW_RANGE_DEG, IK_TOLERANCE_M, MAX_TORSO_LEAN_AWAY_DEG, MAX_TORSO_LEAN_DEG,
 };
 pub use trial::{phase_at, synthesize_reach};
