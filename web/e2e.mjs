@@ -132,13 +132,15 @@ function analyse(img, [x0, y0, x1, y1], exclude = []) {
       const max = Math.max(...rgb), min = Math.min(...rgb);
       // Shading scales a surface's linear colour, so compare directions.
       if (dot(d, BONE_DIR) > 0.9995 && max > 60) bone++;
-      if (max > 0 && (max - min) / max > 0.35) {
+      // Lit muscles (key, fill and rim lights, a sky/ground ambient and a depth cue) keep their
+      // map colour's hue but not its exact direction: match within ~8° of the map.
+      if (max > 0 && (max - min) / max > 0.3) {
         let best = -1, at = 0;
         VIRIDIS_DIRS.forEach((v, k) => {
           const c = dot(d, v);
           if (c > best) { best = c; at = k; }
         });
-        if (best > 0.9985) {
+        if (best > 0.99) {
           viridis++;
           bins.add(Math.floor(at / 10));
         }
