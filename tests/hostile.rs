@@ -49,6 +49,29 @@ fn reach_trc(dir: &Path) -> PathBuf {
 }
 
 /// Whether a table or document has a NaN or inf written as a number.
+/// The markers of a TRC written by `reach` as the CSV motion layout (`time, NAME_x, NAME_y,
+/// NAME_z, …`), declared in `units` (the TRC's values are metres).
+fn trc_as_csv(trc: &Path, units: &str) -> String {
+    let text = std::fs::read_to_string(trc).expect("trc");
+    let lines: Vec<&str> = text.lines().collect();
+    let names: Vec<&str> = lines[3]
+        .split('\t')
+        .skip(2)
+        .filter(|n| !n.is_empty())
+        .collect();
+    let mut csv = format!("# units={units}\ntime");
+    for n in &names {
+        csv.push_str(&format!(",{n}_x,{n}_y,{n}_z"));
+    }
+    csv.push('\n');
+    for l in lines.iter().skip(5).filter(|l| !l.trim().is_empty()) {
+        let cells: Vec<&str> = l.split('\t').skip(1).collect();
+        csv.push_str(&cells.join(","));
+        csv.push('\n');
+    }
+    csv
+}
+
 fn has_non_finite(text: &str) -> bool {
     text.split([',', '\t', '\n', ' ', ':'])
         .map(|c| c.trim().trim_matches('"').to_ascii_lowercase())
@@ -83,23 +106,7 @@ fn run_out_never_writes_over_its_input_inside_the_folder() {
     let motion = input.join("frames.csv");
     std::fs::copy(&trc, input.join("frames.trc")).expect("copy");
     // A motion file called frames.csv in the output folder (CSV layout, metres).
-    let text = std::fs::read_to_string(&trc).expect("trc");
-    let lines: Vec<&str> = text.lines().collect();
-    let names: Vec<&str> = lines[3]
-        .split('\t')
-        .skip(2)
-        .filter(|n| !n.is_empty())
-        .collect();
-    let mut csv = String::from("# units=m\ntime");
-    for n in &names {
-        csv.push_str(&format!(",{n}_x,{n}_y,{n}_z"));
-    }
-    csv.push('\n');
-    for l in lines.iter().skip(5).filter(|l| !l.trim().is_empty()) {
-        let cells: Vec<&str> = l.split('\t').skip(1).collect();
-        csv.push_str(&cells.join(","));
-        csv.push('\n');
-    }
+    let csv = trc_as_csv(&trc, "m");
     std::fs::write(&motion, &csv).expect("write");
     let out = bin()
         .current_dir(&dir)
@@ -677,22 +684,7 @@ fn messages_give_each_cause_once_and_hint_at_the_unit() {
     // A file in metres declared as millimetres: the joint centres nearly coincide.
     let dir = tmpdir("units");
     let trc = reach_trc(&dir);
-    let text = std::fs::read_to_string(&trc).expect("trc");
-    let lines: Vec<&str> = text.lines().collect();
-    let names: Vec<&str> = lines[3]
-        .split('\t')
-        .skip(2)
-        .filter(|n| !n.is_empty())
-        .collect();
-    let mut csv = String::from("# units=mm\ntime");
-    for n in &names {
-        csv.push_str(&format!(",{n}_x,{n}_y,{n}_z"));
-    }
-    csv.push('\n');
-    for l in lines.iter().skip(5).filter(|l| !l.trim().is_empty()) {
-        csv.push_str(&l.split('\t').skip(1).collect::<Vec<_>>().join(","));
-        csv.push('\n');
-    }
+    let csv = trc_as_csv(&trc, "mm");
     let wrong = dir.join("wrong_unit.csv");
     std::fs::write(&wrong, csv).expect("write");
     let out = bin().arg("torques").arg(&wrong).output().expect("runs");
