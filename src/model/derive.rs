@@ -51,18 +51,45 @@ const DE_LEVA_UPPER_ARM_OVER_STATURE: f64 = 281.7 / 1741.0;
 /// proxy for the C7/T1 – L5/S1 distance (MIDH lies a few cm below L5/S1; documented).
 const DE_LEVA_TRUNK_OVER_STATURE: f64 = 603.3 / 1741.0;
 
+/// The reference body both derivations start from: the DAS4 files, their joints and meshes,
+/// and the segment frames built from them.
+struct ReferenceBody {
+    paths: ReferencePaths,
+    joints: std::collections::BTreeMap<String, reference::Joint>,
+    meshes: reference::Meshes,
+    body: frames::Skeleton,
+}
+
+impl ReferenceBody {
+    /// Read the reference directory and build the body's frames.
+    fn read(reference: &Path) -> Result<Self, DeriveError> {
+        let paths = ReferencePaths::new(reference);
+        let markers = reference::read_markers(&paths.markers)?;
+        let joints = reference::read_joints(&paths.joints)?;
+        let meshes = reference::read_meshes(&paths)?;
+        let look = frames::Lookup {
+            paths: &paths,
+            markers: &markers,
+            joints: &joints,
+        };
+        let body = frames::Skeleton::build(&look, &meshes)?;
+        Ok(Self {
+            paths,
+            joints,
+            meshes,
+            body,
+        })
+    }
+}
+
 /// Derive the asset from the reference directory (`../shared/reference`).
 pub fn derive_asset(reference: &Path) -> Result<ModelAsset, DeriveError> {
-    let paths = ReferencePaths::new(reference);
-    let markers = reference::read_markers(&paths.markers)?;
-    let joints = reference::read_joints(&paths.joints)?;
-    let meshes = reference::read_meshes(&paths)?;
-    let look = frames::Lookup {
-        paths: &paths,
-        markers: &markers,
-        joints: &joints,
-    };
-    let body = frames::Skeleton::build(&look, &meshes)?;
+    let ReferenceBody {
+        paths,
+        meshes,
+        body,
+        ..
+    } = ReferenceBody::read(reference)?;
 
     let mapping = reference::read_mapping(&paths.mapping)?;
     let wanted: BTreeSet<&str> = mapping
@@ -98,16 +125,12 @@ pub fn derive_asset(reference: &Path) -> Result<ModelAsset, DeriveError> {
 /// Derive the anatomical bone meshes (`assets/model/bones.slbm`) from the DAS4 meshes in the
 /// reference directory, in the segment frames of the same reference body as [`derive_asset`].
 pub fn derive_bone_meshes(reference: &Path) -> Result<BoneMeshAsset, DeriveError> {
-    let paths = ReferencePaths::new(reference);
-    let markers = reference::read_markers(&paths.markers)?;
-    let joints = reference::read_joints(&paths.joints)?;
-    let meshes = reference::read_meshes(&paths)?;
-    let look = frames::Lookup {
-        paths: &paths,
-        markers: &markers,
-        joints: &joints,
-    };
-    let body = frames::Skeleton::build(&look, &meshes)?;
+    let ReferenceBody {
+        paths,
+        joints,
+        body,
+        ..
+    } = ReferenceBody::read(reference)?;
     let acj = body.frames.clavicle_point(&body.ac_in_clavicle);
     bone_meshes::bone_meshes(&paths, &joints, &body.frames, &acj)
 }
