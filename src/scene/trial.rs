@@ -115,14 +115,19 @@ pub fn trial_points(src: &SceneSource) -> Vec<V3> {
         Bone::Forearm,
         Bone::Hand,
     ];
+    // Each mesh's box once (a scan of its vertices), then posed in every sampled frame.
+    let boxes: Vec<_> = moving
+        .iter()
+        .filter_map(|&bone| {
+            let b = src.bones.get(bone).and_then(|mesh| mesh.bounds())?;
+            Some((bone, b))
+        })
+        .collect();
     for (k, g) in geo.iter().enumerate() {
         if k % step != 0 && k + 1 != geo.len() {
             continue;
         }
-        for bone in moving {
-            let Some((lo, hi)) = src.bones.get(bone).and_then(|mesh| mesh.bounds()) else {
-                continue;
-            };
+        for &(bone, (lo, hi)) in &boxes {
             let pose = super::types::mat4(g.poses.get(bone));
             for c in 0..8 {
                 let p = V3::new(
