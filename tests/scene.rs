@@ -43,6 +43,8 @@ fn a_hold_frame_has_every_item_once_and_colours_follow_the_map() {
         ItemKind::LoadLine,
         ItemKind::Target,
         ItemKind::Floor,
+        ItemKind::Seat,
+        ItemKind::Bench,
     ] {
         assert_eq!(count(&|k| *k == kind), 1, "{kind:?}");
     }
@@ -344,4 +346,210 @@ fn the_envelope_is_a_pickable_point_per_posed_target_crosses_and_a_surface() {
         Some(&ItemKind::EnvelopePoint(k)),
         "the point {k} under the ray"
     );
+}
+
+/// The scaled model of a preset subject (and its scale).
+fn model_of(name: &str) -> (shoulderlab::model::geometry::Model, f64) {
+    use shoulderlab::model::asset::ModelAsset;
+    let asset = ModelAsset::default_asset().expect("asset");
+    let scale = shoulderlab::model::subject::Subject::preset(name)
+        .expect("preset")
+        .scale_factor(&asset);
+    (
+        shoulderlab::model::geometry::Model::new(asset, scale),
+        scale,
+    )
+}
+
+/// The room (docs/model.md §2.3.4, D57): the home grip rests just above the bench top, the
+/// bench top is at table height, the seat pan's top is the lab origin, no target of the
+/// dissertation's grid lies in the bench or the seat for any preset, and the room scales.
+#[test]
+fn the_room_holds_the_home_on_the_bench_and_keeps_clear_of_every_grid_target() {
+    use shoulderlab::model::subject::Subject;
+    use shoulderlab::motion::reach::{dissertation_targets, home_point, max_reach};
+    use shoulderlab::scene::room::{Room, BUTTON_RADIUS_M};
+    for name in Subject::PRESETS {
+        let (p, _) = model_of(name);
+        let m = &p;
+        let room = Room::of(m);
+        let s = m.scale;
+        let home = home_point(m);
+        let h = [home.x, home.y, home.z];
+        let top = room.bench.hi[2];
+        assert!(
+            (h[2] - top - 0.03 * s).abs() < 1e-9,
+            "{name}: the grip 3 cm above the bench top"
+        );
+        assert!(
+            room.bench.contains([h[0], h[1], top], 0.0),
+            "{name}: home over the bench"
+        );
+        let above_floor = (top - room.floor_z) / s;
+        assert!(
+            (0.70..0.80).contains(&above_floor),
+            "{name}: bench top {above_floor:.3} m (mean-male size) above the floor"
+        );
+        assert_eq!(
+            room.seat.hi[2], 0.0,
+            "{name}: the seat pan's top is the lab origin"
+        );
+        for t in dissertation_targets() {
+            let u = t.direction();
+            let point = u * (t.distance_pct / 100.0) * max_reach(m, &u);
+            let q = [point.x, point.y, point.z];
+            let margin = BUTTON_RADIUS_M * s;
+            assert!(
+                !room.bench.contains(q, margin) && !room.seat.contains(q, margin),
+                "{name}: target {t:?} at {q:?} inside the bench or the seat"
+            );
+        }
+    }
+    let (small, _) = model_of("female-5th");
+    let (large, _) = model_of("male-95th");
+    let (a, b) = (Room::of(&small), Room::of(&large));
+    let ratio = b.floor_z / a.floor_z;
+    assert!(
+        (ratio - large.scale / small.scale).abs() < 1e-9,
+        "the seat height scales"
+    );
+}
+
+/// The left half of the anatomical thorax is context (muted), the right half a bone; the
+/// halves together are the whole mesh.
+#[test]
+fn the_left_thorax_is_context_and_the_right_shoulder_stands_out() {
+    use shoulderlab::model::bone_mesh::BoneMeshAsset;
+    let (p, _) = support::reach("male-mean", 0.0, 35.0, 85.0, 25.0);
+    let Ok(asset) = BoneMeshAsset::shipped() else {
+        panic!("the shipped bone meshes read");
+    };
+    let bones = BoneMeshes::anatomical(p.model(), &asset);
+    let right = bones.get(Bone::Thorax).expect("thorax");
+    // Skull, jaw (parts of the thorax body) and the left thorax, in that order.
+    let left: Vec<_> = bones.context().iter().skip(2).collect();
+    assert_eq!(left.len(), 1, "one muted left thorax");
+    assert_eq!(left[0].0, Bone::Thorax);
+    let centre_x = |m: &scene::Mesh| -> Vec<f32> {
+        m.indices
+            .chunks_exact(3)
+            .map(|t| t.iter().map(|&i| m.positions[i as usize][0]).sum::<f32>())
+            .collect()
+    };
+    // The midline passes through IJ (the thorax frame's origin is the right SC joint).
+    let mid = 3.0 * p.model().landmark(Bone::Thorax, "IJ").expect("IJ").x as f32;
+    assert!(centre_x(right).iter().all(|x| *x >= mid));
+    assert!(centre_x(&left[0].1).iter().all(|x| *x < mid));
+    let whole: usize = asset
+        .parts_of(Bone::Thorax)
+        .filter(|p| !p.context)
+        .map(|p| p.indices.len())
+        .sum();
+    assert_eq!(right.indices.len() + left[0].1.indices.len(), whole);
+    assert!(right.indices.len() > whole / 3 && left[0].1.indices.len() > whole / 3);
+}
+
+/// Teaching aids: a dot at every element's origin and insertion; the highlighted element's
+/// moment arm about GH as an arrow from GH, 1 cm ↦ 4 cm, along the geometry's vector, with its
+/// components and a label in cm; nothing for an element that does not cross GH.
+#[test]
+fn attachments_and_the_moment_arm_arrows_follow_the_geometry() {
+    use shoulderlab::scene::aids::MOMENT_ARM_ARROW_SCALE;
+    let (p, e) = support::reach("male-mean", 0.0, 35.0, 85.0, 25.0);
+    let model = p.model();
+    let bones = BoneMeshes::procedural(model);
+    let src = support::source(&p, &e, &bones);
+    let options = SceneOptions {
+        attachments: true,
+        moment_arms: true,
+        highlight: Some(20),
+        ..SceneOptions::default()
+    };
+    let s = scene::build_at_time(&src, support::HOLD_MID_S, &options).expect("scene");
+    let geo = &e.geometry[s.frame];
+    let dots: Vec<_> = s
+        .items
+        .iter()
+        .filter(|i| matches!(i.kind, ItemKind::Attachment { .. }))
+        .collect();
+    assert_eq!(dots.len(), 76);
+    for d in &dots {
+        let ItemKind::Attachment { muscle, origin } = d.kind else {
+            unreachable!()
+        };
+        let path = &geo.paths[muscle - 1].points;
+        let at = if origin {
+            path[0].p
+        } else {
+            path[path.len() - 1].p
+        };
+        let Shape::Mesh(m) = &d.shape else {
+            panic!("a dot is a mesh")
+        };
+        let (lo, hi) = m.bounds().expect("bounds");
+        assert!(
+            ((lo + hi) * 0.5).distance(v(at)) < 1e-4,
+            "{} at its point",
+            d.name
+        );
+        assert!(d.flags.overlay, "drawn through the bones");
+    }
+    let arrows: Vec<_> = s
+        .items
+        .iter()
+        .filter(|i| i.kind == ItemKind::MomentArm(20))
+        .collect();
+    assert_eq!(arrows.len(), 4, "the vector and its three components");
+    let arm = geo.gh_moment_arms[19].expect("the middle deltoid crosses GH");
+    let thorax = geo.poses.get(Bone::Thorax).rot;
+    let lab = thorax * arm;
+    let gh = v(geo.poses.get(Bone::Humerus).origin);
+    let vector = arrows.last().expect("vector");
+    let Shape::Mesh(m) = &vector.shape else {
+        panic!("an arrow is a mesh")
+    };
+    // The farthest vertex from GH is the arrow's tip.
+    let tip = m
+        .positions
+        .iter()
+        .map(|p| Vec3::from(*p))
+        .max_by(|a, b| a.distance(gh).total_cmp(&b.distance(gh)))
+        .expect("vertices");
+    let expect = gh + v(lab) * MOMENT_ARM_ARROW_SCALE;
+    assert!(tip.distance(expect) < 1e-4, "tip {tip} expected {expect}");
+    let label = s
+        .labels
+        .iter()
+        .find(|l| l.text.starts_with("moment arm about GH"))
+        .expect("label");
+    assert!(
+        label
+            .text
+            .contains(&format!("{:.1} cm", arm.norm() * 100.0)),
+        "{}",
+        label.text
+    );
+    assert!(
+        arm.norm() > 0.01 && arm.norm() < 0.05,
+        "a deltoid's moment arm of 1–5 cm"
+    );
+
+    // Trapezius I (element 16, thorax to scapula) does not cross GH: no arrow, no label.
+    let options = SceneOptions {
+        highlight: Some(16),
+        ..options
+    };
+    let s = scene::build_at_time(&src, support::HOLD_MID_S, &options).expect("scene");
+    assert!(!s
+        .items
+        .iter()
+        .any(|i| matches!(i.kind, ItemKind::MomentArm(_))));
+    assert!(!s.labels.iter().any(|l| l.text.starts_with("moment arm")));
+    // Without the options, neither dots nor arrows.
+    let s =
+        scene::build_at_time(&src, support::HOLD_MID_S, &SceneOptions::default()).expect("scene");
+    assert!(!s
+        .items
+        .iter()
+        .any(|i| matches!(i.kind, ItemKind::Attachment { .. } | ItemKind::MomentArm(_))));
 }

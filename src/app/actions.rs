@@ -220,6 +220,10 @@ impl ShoulderApp {
             camera: self.camera,
             aspect,
             highlight: self.hovered.or(self.hovered_in_list).or(self.selected),
+            room: self.settings.room,
+            labels: self.settings.labels,
+            attachments: self.settings.attachments,
+            moment_arms: self.settings.moment_arms,
             ..SceneOptions::default()
         };
         let mut scene = scene::build_at_time(&src, self.time_s, &options).ok()?;

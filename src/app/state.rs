@@ -32,6 +32,23 @@ pub struct Settings {
     /// How the hand force is entered (x, y, z or magnitude and direction).
     #[serde(default)]
     pub hand_force_entry: HandForceEntry,
+    /// Show the study's room (seat, workbench, floor).
+    #[serde(default = "shown")]
+    pub room: bool,
+    /// Label every muscle in the view.
+    #[serde(default)]
+    pub labels: bool,
+    /// Show each muscle's origin and insertion as dots.
+    #[serde(default)]
+    pub attachments: bool,
+    /// Show the highlighted muscle's moment arm about GH as arrows.
+    #[serde(default)]
+    pub moment_arms: bool,
+}
+
+/// The default of view items that are on unless turned off.
+fn shown() -> bool {
+    true
 }
 
 /// How the hand force is entered in the scenario panel: its x, y, z components, or its
@@ -72,6 +89,10 @@ impl Default for Settings {
             percent: true,
             export_dir: PathBuf::from("."),
             hand_force_entry: HandForceEntry::default(),
+            room: true,
+            labels: false,
+            attachments: false,
+            moment_arms: false,
         }
     }
 }

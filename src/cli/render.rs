@@ -100,6 +100,36 @@ pub struct RenderArgs {
     /// The envelope's distances START:STOP:STEP [% of maximum reach].
     #[arg(long, default_value = "40:100:10")]
     pub envelope_distance: String,
+    /// Emphasise one muscle element: its Appendix F number (1–38) or its name as in EMG
+    /// columns (e.g. 20 or middle_deltoid): outlined and labelled with its force.
+    #[arg(long)]
+    pub highlight: Option<String>,
+    /// With --highlight: draw the element's moment arm about GH as arrows (the vector, and its
+    /// x, y, z in the thorax frame), labelled in cm.
+    #[arg(long)]
+    pub moment_arms: bool,
+    /// Draw each element's origin (dark red) and insertion (dark blue) as dots.
+    #[arg(long)]
+    pub attachments: bool,
+    /// Leave out the study's room (the seat, the workbench and the floor).
+    #[arg(long)]
+    pub no_room: bool,
+}
+
+/// `--highlight`: an Appendix F number or an element's name.
+fn parse_highlight(s: &str) -> Result<usize> {
+    let s = s.trim();
+    if let Ok(k) = s.parse::<usize>() {
+        anyhow::ensure!(
+            (1..=shoulderlab::model::asset::N_ELEMENTS).contains(&k),
+            "--highlight {k}: muscle elements are numbered 1–38 (`shoulderlab describe` lists them)"
+        );
+        return Ok(k);
+    }
+    shoulderlab::analysis::muscle_names::muscle_from_name(
+        &s.to_lowercase().replace([' ', '-'], "_"),
+    )
+    .map_err(|e| anyhow::anyhow!("--highlight {s:?}: {e}"))
 }
 
 /// `--bones`.
@@ -166,6 +196,11 @@ fn bone_by_name(s: &str) -> Option<Bone> {
 
 pub fn render(a: &RenderArgs) -> Result<super::Status> {
     let (width, height) = parse_size(&a.size)?;
+    let highlight = a.highlight.as_deref().map(parse_highlight).transpose()?;
+    anyhow::ensure!(
+        !a.moment_arms || highlight.is_some(),
+        "--moment-arms draws the moment arm of one element: name it with --highlight N"
+    );
     let view = View::from_name(&a.view)
         .with_context(|| format!("--view {:?}: use front, back, side, top or oblique", a.view))?;
     let colour_by = ColourSource::from_name(&a.colour_by).with_context(|| {
@@ -266,6 +301,10 @@ pub fn render(a: &RenderArgs) -> Result<super::Status> {
         labels: a.labels,
         view,
         aspect: width as f32 / height as f32,
+        highlight,
+        moment_arms: a.moment_arms,
+        attachments: a.attachments,
+        room: !a.no_room,
         ..SceneOptions::default()
     };
     let mut offscreen = if a.msaa {

@@ -1,6 +1,6 @@
 //! The items of one frame's scene, one function per kind, in drawing order: bones, muscles,
 //! wrapping surfaces, joint centres, the GH contact force in its stability cone, the hand
-//! load, the target, the floor grid; and the legend.
+//! load; and the legend (the room and the target: [`super::room`]).
 //!
 //! In: a [`SceneSource`], the frame's [`GeometryFrame`] and [`FrameResult`], the
 //! [`SceneOptions`]. Out: [`Item`]s (and muscle [`Label`]s) appended to an [`ItemList`].
@@ -11,13 +11,15 @@ use std::sync::Arc;
 
 use glam::{Mat4, Vec3 as V3};
 
+use super::aids::MOMENT_ARM_COLOURS;
 use super::colormap::{ColourRange, ColourSource, Rgba};
 use super::mesh::{self, Mesh};
 use super::muscle_tube::{muscle_radius, muscle_tube};
 use super::trial::muscle_value;
 use super::types::{
-    mat4, v, Flags, Item, ItemId, ItemKind, Label, Legend, SceneOptions, SceneSource, Shape, BONE,
-    CONE, CONTACT, CONTEXT_BONE, FLOOR, HAND_FORCE, HIGHLIGHT, JOINT, LOAD, TARGET, UNSOLVED, WRAP,
+    mat4, v, Flags, Item, ItemId, ItemKind, Label, Legend, SceneOptions, SceneSource, Shape,
+    ATTACH_INSERTION, ATTACH_ORIGIN, BONE, CONE, CONTACT, CONTEXT_BONE, HAND_FORCE, HIGHLIGHT,
+    JOINT, LOAD, TARGET, UNSOLVED, WRAP,
 };
 use crate::equilibrium::glenoid_frame;
 use crate::model::asset::{Bone, WrapKind};
@@ -32,7 +34,7 @@ pub(super) struct ItemList {
     pub labels: Vec<Label>,
     /// The highlighted muscle's outline, pushed after the other items ([`ItemList::finish`]).
     halos: Vec<Item>,
-    next_id: u32,
+    pub next_id: u32,
 }
 
 impl ItemList {
@@ -56,7 +58,7 @@ impl ItemList {
 
     /// Push a lit mesh in lab coordinates with the next id; translucent (and not pickable)
     /// when `colour`'s alpha is below 1.
-    fn push_mesh(&mut self, kind: ItemKind, name: &str, mesh: Mesh, colour: Rgba) -> &mut Item {
+    pub fn push_mesh(&mut self, kind: ItemKind, name: &str, mesh: Mesh, colour: Rgba) -> &mut Item {
         let translucent = colour[3] < 1.0;
         self.items.push(Item {
             id: ItemId(self.next_id),
@@ -357,43 +359,6 @@ pub(super) fn hand_load(src: &SceneSource, geo: &GeometryFrame, out: &mut ItemLi
     }
 }
 
-/// The reach target, a translucent sphere (when the trial has one).
-pub(super) fn target(src: &SceneSource, out: &mut ItemList) {
-    if let Some(t) = src.evaluation.target_point {
-        out.push_mesh(
-            ItemKind::Target,
-            "target",
-            mesh::sphere(v(t), 0.015 * src.model.scale as f32, 10, 16),
-            TARGET,
-        );
-    }
-}
-
-/// The floor grid: the seat plane (z = 0), 10 cm squares, unlit lines, with the next id.
-pub(super) fn floor(out: &mut ItemList) {
-    let mut lines = Vec::new();
-    let (lo, hi) = (-0.3f32, 0.7f32);
-    let mut x = lo;
-    while x <= hi + 1e-4 {
-        lines.push([x, lo, 0.0]);
-        lines.push([x, hi, 0.0]);
-        lines.push([lo, x, 0.0]);
-        lines.push([hi, x, 0.0]);
-        x += 0.1;
-    }
-    out.items.push(Item {
-        id: ItemId(out.next_id),
-        kind: ItemKind::Floor,
-        name: "floor".into(),
-        shape: Shape::Lines(lines),
-        world_from_local: Mat4::IDENTITY,
-        colour: FLOOR,
-        flags: Flags::default(),
-        value: None,
-    });
-    out.next_id += 1;
-}
-
 /// The muscle colour legend for `range` (SI unit of the source), in the display unit.
 pub(super) fn legend(options: &SceneOptions, range: ColourRange, hand_force: bool) -> Legend {
     let factor = options.colour_by.display_factor();
@@ -412,6 +377,20 @@ pub(super) fn legend(options: &SceneOptions, range: ColourRange, hand_force: boo
     }
     if options.joint_centres {
         keys.push(("joint centres".to_string(), JOINT));
+    }
+    if options.attachments {
+        keys.push(("muscle origin".to_string(), ATTACH_ORIGIN));
+        keys.push(("muscle insertion".to_string(), ATTACH_INSERTION));
+    }
+    if options.moment_arms && options.highlight.is_some() {
+        keys.push((
+            "moment arm about GH, 1 cm : 4 cm".to_string(),
+            MOMENT_ARM_COLOURS[3],
+        ));
+        keys.push((
+            "its x, y, z in the thorax".to_string(),
+            MOMENT_ARM_COLOURS[0],
+        ));
     }
     if options.wrap_surfaces {
         keys.push(("wrapping surfaces".to_string(), opaque(WRAP)));

@@ -13,12 +13,14 @@
 //!   [`ColourSource`] through a [`Colormap`] (nMFP, dissertation eq 4.2, by default).
 //! - Wrapping surfaces (translucent), joint centres (drawn through bone), the GH contact force as
 //!   an arrow inside the stability cone (the octagonal pyramid spanned by the eight directions
-//!   S_j = n_g + ϑ r_j d_j of docs/model.md §5.4), the hand load, the target, a floor grid.
+//!   S_j = n_g + ϑ r_j d_j of docs/model.md §5.4), the hand load, the target button, and the
+//!   study's room: seat, workbench and floor ([`room`]).
 //!
 //! Files: [`build`] here; the scene's types and palette in `types.rs`; one function per kind of item in `items.rs`;
 //! what the trial gives (frame at a time, muscle values, colour ranges, bounds) in `trial.rs`;
 //! bounds and picking of a built scene in `pick.rs`.
 
+pub mod aids;
 pub mod anatomy;
 pub mod bones;
 pub mod camera;
@@ -31,6 +33,7 @@ pub mod meshio;
 pub mod muscle_tube;
 pub mod overlay;
 mod pick;
+pub mod room;
 mod trial;
 mod types;
 
@@ -92,15 +95,21 @@ pub fn build(src: &SceneSource, f: usize, options: &SceneOptions) -> Result<Scen
     if options.joint_centres {
         items::joint_centres(m, geo, &mut out);
     }
+    if options.attachments {
+        aids::attachments(m, geo, &mut out);
+    }
+    if options.moment_arms {
+        aids::moment_arm(m, geo, options, &mut out);
+    }
     if options.contact_force {
         items::contact_force(src, geo, result, solved, &mut out);
     }
     if options.load_and_target {
         items::hand_load(src, geo, &mut out);
-        items::target(src, &mut out);
+        room::target(m, e.target_point, &mut out);
     }
-    if options.floor {
-        items::floor(&mut out);
+    if options.room {
+        room::room(m, &mut out);
     }
     out.finish();
 

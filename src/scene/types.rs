@@ -43,6 +43,19 @@ pub enum ItemKind {
     Target,
     /// The floor grid.
     Floor,
+    /// The seat (pan and post).
+    Seat,
+    /// The workbench, whose top is the reach's home.
+    Bench,
+    /// A muscle element's origin (`origin`) or insertion dot (Appendix F number).
+    Attachment {
+        /// Appendix F number.
+        muscle: usize,
+        /// The origin (true) or the insertion.
+        origin: bool,
+    },
+    /// An arrow of a muscle element's moment arm about GH (Appendix F number).
+    MomentArm(usize),
     /// A point of the reach envelope: its index in grid order ([`crate::envelope`]).
     EnvelopePoint(usize),
     /// The reach envelope's points out of reach (crosses).
@@ -139,8 +152,8 @@ pub struct SceneOptions {
     pub contact_force: bool,
     /// Draw the hand load and the target.
     pub load_and_target: bool,
-    /// Draw the floor grid.
-    pub floor: bool,
+    /// Draw the study's room: the seat, the workbench and the floor ([`super::room`]).
+    pub room: bool,
     /// Label the muscles.
     pub labels: bool,
     /// Named view for the default camera.
@@ -155,6 +168,10 @@ pub struct SceneOptions {
     pub colour_overrides: Vec<(usize, Rgba)>,
     /// Muscle tube radius factor (1 = radius from PCSA).
     pub muscle_width: f32,
+    /// Draw each element's origin and insertion as dots ([`super::aids`]).
+    pub attachments: bool,
+    /// Draw the highlighted element's moment arm about GH as arrows ([`super::aids`]).
+    pub moment_arms: bool,
 }
 
 impl Default for SceneOptions {
@@ -167,7 +184,7 @@ impl Default for SceneOptions {
             joint_centres: true,
             contact_force: true,
             load_and_target: true,
-            floor: true,
+            room: true,
             labels: false,
             view: View::Oblique,
             camera: None,
@@ -175,6 +192,8 @@ impl Default for SceneOptions {
             highlight: None,
             colour_overrides: Vec::new(),
             muscle_width: 1.0,
+            attachments: false,
+            moment_arms: false,
         }
     }
 }
@@ -213,9 +232,18 @@ pub(super) const CONE: Rgba = [0.95, 0.55, 0.20, 0.22];
 pub(super) const LOAD: Rgba = [0.80, 0.45, 0.10, 1.0];
 /// The external hand force's arrow.
 pub(super) const HAND_FORCE: Rgba = [0.75, 0.20, 0.65, 1.0];
-pub(super) const TARGET: Rgba = [0.90, 0.15, 0.15, 0.45];
+/// The target button: translucent, so that it hides neither the hand at it nor the arm behind.
+pub(super) const TARGET: Rgba = [0.85, 0.13, 0.13, 0.6];
 pub(super) const FLOOR: Rgba = [0.78, 0.79, 0.82, 1.0];
-/// Colour of the context bones (skull, jaw; sRGB): a translucent grey, so the shoulder and the
+/// The seat: a dark neutral grey, apart from the bones' ivory.
+pub(super) const SEAT: Rgba = [0.42, 0.44, 0.48, 1.0];
+/// A muscle's origin dot: dark red.
+pub(super) const ATTACH_ORIGIN: Rgba = [0.62, 0.10, 0.12, 1.0];
+/// A muscle's insertion dot: dark blue.
+pub(super) const ATTACH_INSERTION: Rgba = [0.10, 0.22, 0.62, 1.0];
+/// The workbench: a light warm grey.
+pub(super) const BENCH: Rgba = [0.80, 0.78, 0.74, 1.0];
+/// Colour of the context bones (skull, jaw, the left half of the thorax; sRGB): a translucent grey, so the shoulder and the
 /// neck muscles behind stand out.
 pub(super) const CONTEXT_BONE: Rgba = [0.70, 0.71, 0.74, 0.30];
 pub(super) const BACKGROUND: Rgba = [0.96, 0.96, 0.97, 1.0];
@@ -224,7 +252,7 @@ pub(super) const BACKGROUND: Rgba = [0.96, 0.96, 0.97, 1.0];
 #[derive(Clone, Debug)]
 pub struct BoneMeshes {
     meshes: Vec<(Bone, Arc<Mesh>)>,
-    /// Context meshes (skull, jaw), drawn muted and not pickable.
+    /// Context meshes (skull, jaw, the left half of the thorax), drawn muted and not pickable.
     context: Vec<(Bone, Arc<Mesh>)>,
     /// Which kind these are.
     pub style: BoneStyle,
@@ -272,7 +300,7 @@ impl BoneMeshes {
         }
     }
 
-    /// The context meshes (skull, jaw) with their bones.
+    /// The context meshes (skull, jaw, the left thorax) with their bones.
     pub fn context(&self) -> &[(Bone, Arc<Mesh>)] {
         &self.context
     }
