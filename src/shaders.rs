@@ -13,7 +13,7 @@ pub const MESH_VERTEX: &str = include_str!("../shaders/mesh_vertex.wgsl");
 
 /// (pipeline name, its WGSL file's text, whether it uses [`MESH_VERTEX`]), one file per
 /// pipeline.
-pub const PIPELINES: [(&str, &str, bool); 3] = [
+pub const PIPELINES: [(&str, &str, bool); 4] = [
     ("mesh", include_str!("../shaders/mesh.wgsl"), true),
     (
         "translucent",
@@ -21,6 +21,11 @@ pub const PIPELINES: [(&str, &str, bool); 3] = [
         true,
     ),
     ("line", include_str!("../shaders/line.wgsl"), false),
+    (
+        "background",
+        include_str!("../shaders/background.wgsl"),
+        false,
+    ),
 ];
 
 /// The full source of a pipeline's shader (prelude, the shared vertex stage where used, the

@@ -344,6 +344,20 @@ mod gpu_layout {
     fn every_pipeline_has_its_mirrored_vertex_struct() {
         // A new pipeline must say which Rust struct its vertices mirror (above).
         let names: Vec<&str> = PIPELINES.iter().map(|(n, _, _)| *n).collect();
-        assert_eq!(names, ["mesh", "translucent", "line"]);
+        assert_eq!(names, ["mesh", "translucent", "line", "background"]);
+        // The background has no vertex buffer: its vertex stage reads only the vertex index.
+        let module = parse("background");
+        let vs = module
+            .entry_points
+            .iter()
+            .find(|e| e.name == "vs_main")
+            .expect("vs_main");
+        assert!(
+            vs.function
+                .arguments
+                .iter()
+                .all(|a| matches!(a.binding, Some(naga::Binding::BuiltIn(_)))),
+            "the background's vertex stage takes built-ins only"
+        );
     }
 }

@@ -1,5 +1,5 @@
-//! The [`Renderer`]: long-lived pipelines (lit meshes, translucent surfaces, lines, and meshes
-//! drawn through everything), built once, and per-frame vertex buffers, grown as needed.
+//! The [`Renderer`]: long-lived pipelines (a gradient background, lit meshes, translucent
+//! surfaces, lines, and meshes drawn through everything), built once, and per-frame vertex buffers, grown as needed.
 //!
 //! In: a [`Scene`] and the target's aspect ([`Renderer::prepare`]), then a render pass or a
 //! view to draw into ([`Renderer::paint`], [`Renderer::render`]). Out: draws recorded into that
@@ -58,6 +58,7 @@ impl GrowBuffer {
 
 /// The pipelines and per-frame buffers.
 pub struct Renderer {
+    background: wgpu::RenderPipeline,
     opaque: wgpu::RenderPipeline,
     translucent: wgpu::RenderPipeline,
     lines: wgpu::RenderPipeline,
@@ -113,7 +114,8 @@ fn shader(device: &wgpu::Device, name: &str) -> wgpu::ShaderModule {
 struct PipelineSpec<'a> {
     name: &'a str,
     shader: &'a str,
-    vertex: wgpu::VertexBufferLayout<'a>,
+    /// None: no vertex buffer (the background's corners come from the vertex index).
+    vertex: Option<wgpu::VertexBufferLayout<'a>>,
     topology: wgpu::PrimitiveTopology,
     blend: bool,
     depth_write: bool,
@@ -166,7 +168,7 @@ impl Renderer {
                     module: &module,
                     entry_point: Some("vs_main"),
                     compilation_options: Default::default(),
-                    buffers: &[Some(s.vertex)],
+                    buffers: &[s.vertex],
                 },
                 primitive: wgpu::PrimitiveState {
                     topology: s.topology,
@@ -201,7 +203,7 @@ impl Renderer {
         let opaque = make(PipelineSpec {
             name: "opaque meshes",
             shader: "mesh",
-            vertex: MeshVertex::layout(),
+            vertex: Some(MeshVertex::layout()),
             topology: wgpu::PrimitiveTopology::TriangleList,
             blend: false,
             depth_write: true,
@@ -211,7 +213,7 @@ impl Renderer {
         let translucent = make(PipelineSpec {
             name: "translucent surfaces",
             shader: "translucent",
-            vertex: MeshVertex::layout(),
+            vertex: Some(MeshVertex::layout()),
             topology: wgpu::PrimitiveTopology::TriangleList,
             blend: true,
             depth_write: false,
@@ -221,7 +223,7 @@ impl Renderer {
         let lines = make(PipelineSpec {
             name: "lines",
             shader: "line",
-            vertex: LineVertex::layout(),
+            vertex: Some(LineVertex::layout()),
             topology: wgpu::PrimitiveTopology::LineList,
             blend: true,
             depth_write: true,
@@ -232,14 +234,26 @@ impl Renderer {
         let through = make(PipelineSpec {
             name: "meshes through bone",
             shader: "mesh",
-            vertex: MeshVertex::layout(),
+            vertex: Some(MeshVertex::layout()),
             topology: wgpu::PrimitiveTopology::TriangleList,
             blend: false,
             depth_write: false,
             depth_compare: wgpu::CompareFunction::Always,
             cull: Some(wgpu::Face::Back),
         });
+        // A gradient behind everything: drawn first, writing no depth.
+        let background = make(PipelineSpec {
+            name: "background",
+            shader: "background",
+            vertex: None,
+            topology: wgpu::PrimitiveTopology::TriangleList,
+            blend: false,
+            depth_write: false,
+            depth_compare: wgpu::CompareFunction::Always,
+            cull: None,
+        });
         Self {
+            background,
             opaque,
             translucent,
             lines,
@@ -345,6 +359,8 @@ impl Renderer {
     /// format, sample count and [`DEPTH_FORMAT`]).
     pub fn paint(&self, pass: &mut wgpu::RenderPass<'_>) {
         pass.set_bind_group(0, &self.bind_group, &[]);
+        pass.set_pipeline(&self.background);
+        pass.draw(0..3, 0..1);
         self.opaque_vb.draw(pass, &self.opaque);
         self.line_vb.draw(pass, &self.lines);
         self.translucent_vb.draw(pass, &self.translucent);

@@ -202,11 +202,5 @@ pub(super) fn target(model: &Model, target: Option<crate::math::Vec3>, out: &mut
     let mut button = mesh::disc(face + dir * 0.006 * s, dir, r, 0.012 * s, 24);
     // The target point itself: a small mark where the grip goes.
     button.append(&mesh::sphere(t, 0.004 * s, 6, 10));
-    push(
-        out,
-        ItemKind::Target,
-        "target",
-        Shape::Mesh(Arc::new(button)),
-        TARGET,
-    );
+    out.push_mesh(ItemKind::Target, "target", button, TARGET);
 }
