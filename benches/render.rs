@@ -50,6 +50,24 @@ fn bench(c: &mut Criterion) {
             gpu.render(&s, 1280, 720).expect("render")
         })
     });
+    // The same frame at a sixteenth of the pixels: what is left is the per-frame CPU work
+    // (scene, vertex baking and upload) and the per-triangle cost, not the per-pixel cost.
+    g.bench_function("offscreen_320x180_with_readback", |b| {
+        b.iter(|| {
+            let s = scene::build(&src, 87, &options).expect("scene");
+            gpu.render(&s, 320, 180).expect("render")
+        })
+    });
+    // The CPU side of a frame alone: every item baked into world-space vertices and uploaded.
+    let mut renderer = shoulderlab::render::Renderer::new(
+        &gpu.gpu.device,
+        shoulderlab::render::OFFSCREEN_FORMAT,
+        1,
+    );
+    let s = scene::build(&src, 87, &options).expect("scene");
+    g.bench_function("renderer_prepare_hold_frame", |b| {
+        b.iter(|| renderer.prepare(&gpu.gpu.device, &gpu.gpu.queue, &s, 16.0 / 9.0))
+    });
     // The procedural fallback bones, and 4× MSAA (the app's setting), for comparison.
     let procedural = BoneMeshes::procedural(p.model());
     let src_p = SceneSource {

@@ -268,7 +268,10 @@ fn render_cli_refuses_bad_requests_clearly() {
     refused(&["--time", "99", "--out", "x.png"], "outside the trial");
     refused(&["--frames", "all"], "--out-dir");
     refused(&["--highlight", "0", "--out", "x.png"], "numbered 1–38");
-    refused(&["--highlight", "deltoid", "--out", "x.png"], "20_middle_deltoid");
+    refused(
+        &["--highlight", "deltoid", "--out", "x.png"],
+        "20_middle_deltoid",
+    );
     refused(&["--moment-arms", "--out", "x.png"], "--highlight");
     refused(
         &["--envelope", "--frames", "all", "--out-dir", "d"],

@@ -11,34 +11,50 @@ use super::DEPTH_FORMAT;
 use crate::scene::{Scene, Shape};
 use std::mem::size_of;
 
-/// A vertex buffer that grows when a frame needs more.
-struct GrowBuffer {
-    label: &'static str,
-    buffer: Option<wgpu::Buffer>,
-    vertices: u32,
+/// Triangles as shared vertices and an index list (each mesh's vertices transformed once, not
+/// once per corner: on a CPU adapter the vertex work is a large part of a frame).
+#[derive(Default)]
+struct Indexed {
+    vertices: Vec<MeshVertex>,
+    indices: Vec<u32>,
 }
 
-impl GrowBuffer {
-    fn new(label: &'static str) -> Self {
+impl Indexed {
+    /// Append `other` after these vertices.
+    fn append(&mut self, other: Indexed) {
+        let base = self.vertices.len() as u32;
+        self.vertices.extend(other.vertices);
+        self.indices
+            .extend(other.indices.into_iter().map(|i| base + i));
+    }
+}
+
+/// A GPU buffer of `usage` that grows when a frame needs more.
+struct Grow {
+    label: &'static str,
+    usage: wgpu::BufferUsages,
+    buffer: Option<wgpu::Buffer>,
+}
+
+impl Grow {
+    fn new(label: &'static str, usage: wgpu::BufferUsages) -> Self {
         Self {
             label,
+            usage,
             buffer: None,
-            vertices: 0,
         }
     }
 
-    fn upload<T: bytemuck::Pod>(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, data: &[T]) {
-        self.vertices = data.len() as u32;
-        if data.is_empty() {
+    fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, bytes: &[u8]) {
+        if bytes.is_empty() {
             return;
         }
-        let bytes: &[u8] = bytemuck::cast_slice(data);
         let size = bytes.len() as u64;
         if self.buffer.as_ref().is_none_or(|b| b.size() < size) {
             self.buffer = Some(device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some(self.label),
                 size: size.next_power_of_two().max(1024),
-                usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+                usage: self.usage | wgpu::BufferUsages::COPY_DST,
                 mapped_at_creation: false,
             }));
         }
@@ -46,12 +62,57 @@ impl GrowBuffer {
             queue.write_buffer(b, 0, bytes);
         }
     }
+}
+
+/// The vertices (and, for triangles, the indices) of one pipeline's draw, grown as needed.
+struct GrowBuffer {
+    vertex: Grow,
+    index: Grow,
+    /// Vertices to draw (unindexed) or indices (indexed).
+    count: u32,
+    indexed: bool,
+}
+
+impl GrowBuffer {
+    fn new(label: &'static str) -> Self {
+        Self {
+            vertex: Grow::new(label, wgpu::BufferUsages::VERTEX),
+            index: Grow::new(label, wgpu::BufferUsages::INDEX),
+            count: 0,
+            indexed: false,
+        }
+    }
+
+    /// Unindexed vertices (the lines).
+    fn upload<T: bytemuck::Pod>(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, data: &[T]) {
+        self.count = data.len() as u32;
+        self.indexed = false;
+        self.vertex.write(device, queue, bytemuck::cast_slice(data));
+    }
+
+    /// Indexed triangles.
+    fn upload_indexed(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, data: &Indexed) {
+        self.count = data.indices.len() as u32;
+        self.indexed = true;
+        self.vertex
+            .write(device, queue, bytemuck::cast_slice(&data.vertices));
+        self.index
+            .write(device, queue, bytemuck::cast_slice(&data.indices));
+    }
 
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>, pipeline: &wgpu::RenderPipeline) {
-        if let (Some(b), true) = (&self.buffer, self.vertices > 0) {
-            pass.set_pipeline(pipeline);
-            pass.set_vertex_buffer(0, b.slice(..));
-            pass.draw(0..self.vertices, 0..1);
+        let Some(v) = self.vertex.buffer.as_ref().filter(|_| self.count > 0) else {
+            return;
+        };
+        pass.set_pipeline(pipeline);
+        pass.set_vertex_buffer(0, v.slice(..));
+        match (&self.index.buffer, self.indexed) {
+            (Some(i), true) => {
+                pass.set_index_buffer(i.slice(..), wgpu::IndexFormat::Uint32);
+                pass.draw_indexed(0..self.count, 0, 0..1);
+            }
+            (None, true) => {}
+            (_, false) => pass.draw(0..self.count, 0..1),
         }
     }
 }
@@ -282,10 +343,10 @@ impl Renderer {
         let cam = &scene.camera;
         let eye = cam.eye();
 
-        let mut opaque: Vec<MeshVertex> = Vec::new();
-        let mut through: Vec<MeshVertex> = Vec::new();
+        let mut opaque = Indexed::default();
+        let mut through = Indexed::default();
         let mut lines: Vec<LineVertex> = Vec::new();
-        let mut translucent: Vec<(f32, Vec<MeshVertex>)> = Vec::new();
+        let mut translucent: Vec<(f32, Indexed)> = Vec::new();
         for item in &scene.items {
             let colour = item.colour;
             let lit = if item.flags.lit { 1.0 } else { 0.0 };
@@ -293,31 +354,39 @@ impl Renderer {
                 Shape::Mesh(mesh) => {
                     let m = item.world_from_local;
                     let n = glam::Mat3::from_mat4(m);
-                    let mut out = Vec::with_capacity(mesh.indices.len());
+                    let mut own = Indexed::default();
+                    let out = if item.flags.translucent {
+                        &mut own
+                    } else if item.flags.overlay {
+                        &mut through
+                    } else {
+                        &mut opaque
+                    };
+                    let base = out.vertices.len() as u32;
+                    let count = mesh.positions.len().min(mesh.normals.len());
                     let mut centre = glam::Vec3::ZERO;
-                    for &i in &mesh.indices {
-                        let i = i as usize;
-                        let (Some(p), Some(nn)) = (mesh.positions.get(i), mesh.normals.get(i))
-                        else {
-                            continue;
-                        };
+                    out.vertices.reserve(count);
+                    for (p, nn) in mesh.positions.iter().zip(&mesh.normals) {
                         let p = m.transform_point3(glam::Vec3::from(*p));
                         let nn = (n * glam::Vec3::from(*nn)).normalize_or_zero();
                         centre += p;
-                        out.push(MeshVertex {
+                        out.vertices.push(MeshVertex {
                             position: p.to_array(),
                             normal: nn.to_array(),
                             colour,
                             lit,
                         });
                     }
+                    // Whole triangles whose corners all exist, as the mesh lists them.
+                    out.indices.reserve(mesh.indices.len());
+                    for t in mesh.indices.chunks_exact(3) {
+                        if t.iter().all(|&i| (i as usize) < count) {
+                            out.indices.extend(t.iter().map(|&i| base + i));
+                        }
+                    }
                     if item.flags.translucent {
-                        let k = out.len().max(1) as f32;
-                        translucent.push(((centre / k).distance(eye), out));
-                    } else if item.flags.overlay {
-                        through.extend(out);
-                    } else {
-                        opaque.extend(out);
+                        let k = count.max(1) as f32;
+                        translucent.push(((centre / k).distance(eye), own));
                     }
                 }
                 Shape::Lines(points) => {
@@ -335,7 +404,7 @@ impl Renderer {
         let lighting = Lighting::camera_rig(
             eye,
             glam::Vec3::from(cam.target),
-            depth_range(&opaque, eye),
+            depth_range(&opaque.vertices, eye),
             srgb_to_linear(scene.background),
         );
         let globals = Globals::new(
@@ -347,11 +416,14 @@ impl Renderer {
         queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&globals));
         // Back to front; ties keep scene order, so the result is deterministic.
         translucent.sort_by(|a, b| b.0.total_cmp(&a.0));
-        let translucent: Vec<MeshVertex> = translucent.into_iter().flat_map(|(_, v)| v).collect();
-        self.opaque_vb.upload(device, queue, &opaque);
-        self.through_vb.upload(device, queue, &through);
+        let mut sorted = Indexed::default();
+        for (_, t) in translucent {
+            sorted.append(t);
+        }
+        self.opaque_vb.upload_indexed(device, queue, &opaque);
+        self.through_vb.upload_indexed(device, queue, &through);
         self.line_vb.upload(device, queue, &lines);
-        self.translucent_vb.upload(device, queue, &translucent);
+        self.translucent_vb.upload_indexed(device, queue, &sorted);
         self.clear = scene.background;
     }
 

@@ -109,7 +109,7 @@ pub fn build(src: &SceneSource, f: usize, options: &SceneOptions) -> Result<Scen
         room::target(m, e.target_point, &mut out);
     }
     if options.room {
-        room::room(m, &mut out);
+        room::room(m, e.target_point.is_some(), &mut out);
     }
     out.finish();
 

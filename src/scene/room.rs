@@ -10,10 +10,11 @@
 //! Ours, for the mean male (scale 1), scaled with the subject as the manikin is: the seat pan's
 //! top is the lab origin (docs/model.md §1), 40 × 40 cm, 45 cm above the floor on a post; the
 //! bench top lies 3 cm below the home grip (the palm's thickness under the grip), about 75 cm
-//! above the floor, and spans from 30 cm medial to 10 cm lateral of the home point and from 5 cm
-//! behind to 25 cm in front of it (a leaning trunk comes close to its edge); the target is a
+//! above the floor, and spans from 25 cm medial to 10 cm lateral of the home point and from 5 cm
+//! behind to 20 cm in front of it (a leaning trunk comes close to its edge); the target is a
 //! button 2 cm in radius, 3 cm beyond the target point along the reach line, facing the subject.
-//! The room is context only: nothing in the model touches it (the hand is supported at home
+//! The bench is drawn for synthesized reaches only (their home is on it). The room is context
+//! only: nothing in the model touches it (the hand is supported at home
 //! by rule, D39), and the camera is fitted without it.
 
 use std::sync::Arc;
@@ -34,7 +35,7 @@ pub const SEAT_PAN_M: f64 = 0.40;
 pub const BENCH_BELOW_GRIP_M: f64 = 0.03;
 /// Bench top extent about the home point [m, mean-male size]: (medial, lateral, behind, in
 /// front).
-pub const BENCH_EXTENT_M: [f64; 4] = [0.30, 0.10, 0.05, 0.25];
+pub const BENCH_EXTENT_M: [f64; 4] = [0.25, 0.10, 0.05, 0.20];
 /// Radius of the target button [m, mean-male size].
 pub const BUTTON_RADIUS_M: f64 = 0.02;
 /// The button's face beyond the target point along the reach line [m, mean-male size].
@@ -141,9 +142,10 @@ fn push(out: &mut ItemList, kind: ItemKind, name: &str, shape: Shape, colour: [f
     out.next_id += 1;
 }
 
-/// The seat on its post, the bench on its legs, and the floor grid (10 cm squares round the
-/// seat and the bench), unlit lines.
-pub(super) fn room(model: &Model, out: &mut ItemList) {
+/// The seat on its post, the bench on its legs (with `bench`: a synthesized reach, whose home
+/// is on it; a posture or a motion file has no home there, and the hand would pass through
+/// it), and the floor grid (10 cm squares round the seat and the bench), unlit lines.
+pub(super) fn room(model: &Model, bench: bool, out: &mut ItemList) {
     let room = Room::of(model);
     let mut seat = room.seat.mesh();
     let (post, rest) = room
@@ -161,17 +163,19 @@ pub(super) fn room(model: &Model, out: &mut ItemList) {
         Shape::Mesh(Arc::new(seat)),
         SEAT,
     );
-    let mut bench = room.bench.mesh();
-    for (a, b, r) in rest {
-        bench.append(&mesh::cylinder(*a, *b, *r, 8));
+    if bench {
+        let mut mesh = room.bench.mesh();
+        for (a, b, r) in rest {
+            mesh.append(&mesh::cylinder(*a, *b, *r, 8));
+        }
+        push(
+            out,
+            ItemKind::Bench,
+            "workbench",
+            Shape::Mesh(Arc::new(mesh)),
+            BENCH,
+        );
     }
-    push(
-        out,
-        ItemKind::Bench,
-        "workbench",
-        Shape::Mesh(Arc::new(bench)),
-        BENCH,
-    );
 
     let z = room.floor_z as f32;
     let (x0, x1) = (-0.6f32, 0.9f32);
