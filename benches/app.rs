@@ -39,5 +39,37 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
+/// One frame of the whole app (egui layout, the 3D view, egui's tessellation and painting, and
+/// the readback of the window, which a real frame presents instead) at 1280×720 on the
+/// machine's adapter, with nothing re-solving: idle (the picture unchanged: the view is not
+/// redrawn) and orbiting (the camera turns every frame: the view is redrawn, 4× MSAA).
+fn frames(c: &mut Criterion) {
+    use egui_kittest::Harness;
+    let mut h = Harness::builder()
+        .with_size([1280.0, 720.0])
+        .wgpu()
+        .build_eframe(|cc| ShoulderApp::new(cc));
+    assert!(h.state_mut().wait_for_solve(Duration::from_secs(300)));
+    h.run_steps(3);
+    let mut g = c.benchmark_group("app_frame");
+    g.sample_size(20);
+    g.bench_function("idle_1280x720", |b| {
+        b.iter(|| {
+            h.step();
+            h.render().expect("render")
+        })
+    });
+    let mut camera = h.state().last_camera().unwrap_or_default();
+    g.bench_function("orbit_1280x720", |b| {
+        b.iter(|| {
+            camera.yaw += 0.01;
+            h.state_mut().camera = Some(camera);
+            h.step();
+            h.render().expect("render")
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench, frames);
 criterion_main!(benches);

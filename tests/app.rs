@@ -627,3 +627,53 @@ fn a_pinned_result_is_compared_with_what_is_shown() {
     assert!(h.state().pinned.is_none());
     assert_eq!(h.state().reference().map(|r| r.1), Some("previous"));
 }
+
+/// The 3D view is drawn again only when its picture changes: idle frames (a hover over the
+/// plots, a repaint) reuse the last drawing; a turned camera, a scrubbed frame or a View item
+/// (the room, origins and insertions, a selected muscle's moment arm) draws it again.
+#[test]
+fn the_view_is_redrawn_only_when_its_picture_changes() {
+    let mut h = harness();
+    let Some(before) = h.state().viewport_draws() else {
+        eprintln!("no GPU: skipping");
+        return;
+    };
+    h.run_steps(4);
+    assert_eq!(
+        h.state().viewport_draws(),
+        Some(before),
+        "idle frames reuse the view"
+    );
+    let mut camera = h.state().last_camera().expect("camera");
+    camera.yaw += 0.2;
+    h.state_mut().camera = Some(camera);
+    h.run_steps(1);
+    let turned = h.state().viewport_draws().expect("draws");
+    assert!(turned > before, "a turned camera redraws");
+    h.state_mut().settings.room = false;
+    h.run_steps(1);
+    let scene = h.state().scene(1.6).expect("scene");
+    assert!(!scene
+        .items
+        .iter()
+        .any(|i| matches!(i.kind, shoulderlab::scene::ItemKind::Seat)));
+    assert!(
+        h.state().viewport_draws().expect("draws") > turned,
+        "the room off redraws"
+    );
+    h.state_mut().settings.attachments = true;
+    h.state_mut().settings.moment_arms = true;
+    h.state_mut().selected = Some(20);
+    h.run_steps(2);
+    let scene = h.state().scene(1.6).expect("scene");
+    let count = |f: &dyn Fn(&shoulderlab::scene::ItemKind) -> bool| {
+        scene.items.iter().filter(|i| f(&i.kind)).count()
+    };
+    use shoulderlab::scene::ItemKind;
+    assert_eq!(count(&|k| matches!(k, ItemKind::Attachment { .. })), 76);
+    assert_eq!(count(&|k| *k == ItemKind::MomentArm(20)), 4);
+    assert!(scene
+        .labels
+        .iter()
+        .any(|l| l.text.starts_with("moment arm about GH")));
+}

@@ -12,6 +12,17 @@ use crate::model::asset::ELEMENT_NAMES;
 use crate::scene::ItemKind;
 
 impl ShoulderApp {
+    /// How many times the 3D view has been drawn (None without a GPU): a frame whose picture
+    /// is the last one drawn is not drawn again.
+    pub fn viewport_draws(&self) -> Option<u64> {
+        self.viewport.as_ref().map(|v| v.draws)
+    }
+
+    /// The camera of the view as last drawn (the fitted one until the user moves it).
+    pub fn last_camera(&self) -> Option<crate::scene::OrbitCamera> {
+        self.last_scene.as_ref().map(|s| s.camera)
+    }
+
     pub(super) fn ui_viewport(&mut self, ui: &mut egui::Ui, size: egui::Vec2) {
         let size = egui::vec2(size.x.max(64.0), size.y.max(64.0));
         let ppp = ui.ctx().pixels_per_point();

@@ -27,6 +27,11 @@ pub struct Viewport {
         [u32; 2],
     )>,
     texture_id: Option<egui::TextureId>,
+    /// The scene last drawn into the texture (at its size): a frame that would draw the same
+    /// picture is not drawn again (hovering a plot or typing repaints the app, not the view).
+    drawn: Option<Scene>,
+    /// How many times the scene was drawn (for tests and benchmarks).
+    pub draws: u64,
 }
 
 impl Viewport {
@@ -36,6 +41,8 @@ impl Viewport {
             renderer: Renderer::new(device, VIEWPORT_FORMAT, SAMPLES),
             colour: None,
             texture_id: None,
+            drawn: None,
+            draws: 0,
         }
     }
 
@@ -106,12 +113,18 @@ impl Viewport {
                 }
             }
             self.colour = Some((tex, view, msaa, depth, size));
+            self.drawn = None;
+        }
+        if self.drawn.as_ref().is_some_and(|d| d.same_picture(scene)) {
+            return self.texture_id;
         }
         let (_, view, msaa, depth, _) = self.colour.as_ref()?;
         self.renderer
             .prepare(device, &rs.queue, scene, size[0] as f32 / size[1] as f32);
         self.renderer
             .render(device, &rs.queue, msaa, Some(view), depth);
+        self.draws += 1;
+        self.drawn = Some(scene.clone());
         self.texture_id
     }
 }

@@ -26,6 +26,28 @@ impl Scene {
         out
     }
 
+    /// Whether `other` draws the same pixels as this scene in the 3D view: the same camera,
+    /// background and items (ids, kinds, poses, colours, flags, geometry; shared meshes compared
+    /// by pointer first). Labels, the legend and warnings are painted over the view, not in it,
+    /// so they do not count. Lets a view skip drawing a frame it has already drawn.
+    pub fn same_picture(&self, other: &Scene) -> bool {
+        let same_shape = |a: &Shape, b: &Shape| match (a, b) {
+            (Shape::Mesh(x), Shape::Mesh(y)) => std::sync::Arc::ptr_eq(x, y) || x == y,
+            (a, b) => a == b,
+        };
+        self.camera == other.camera
+            && self.background == other.background
+            && self.items.len() == other.items.len()
+            && self.items.iter().zip(&other.items).all(|(a, b)| {
+                a.id == b.id
+                    && a.kind == b.kind
+                    && a.world_from_local == b.world_from_local
+                    && a.colour == b.colour
+                    && a.flags == b.flags
+                    && same_shape(&a.shape, &b.shape)
+            })
+    }
+
     /// The item with id `id`.
     pub fn item(&self, id: ItemId) -> Option<&Item> {
         self.items.iter().find(|i| i.id == id)
