@@ -442,3 +442,41 @@ fn summaries_run_over_the_exertion_window() {
     assert!(apply_fragment(&Scenario::default(), "window=3:1").is_err());
     assert_eq!(sc.trial().expect("trial").window, sc.window);
 }
+
+/// The batch path of `run` (no geometry kept, the evaluation moved out of the pipeline) gives
+/// the same results bit for bit as the drawing path, without the geometry; the system of a
+/// frame is the same whether its geometry was kept or made again.
+#[test]
+fn a_lean_evaluation_equals_the_full_one_without_its_geometry() {
+    let trial = || {
+        Trial::reach(
+            Subject::preset("female-mean").expect("preset"),
+            forward(),
+            Load::PercentOfStrength(25.0),
+        )
+    };
+    let mut full = Pipeline::new(trial()).expect("pipeline");
+    let a = full.evaluate().expect("evaluate");
+    let mut lean = Pipeline::new(trial()).expect("pipeline");
+    lean.keep_geometry = false;
+    let sys_lean = lean.system(80).expect("system").expect("frame 81");
+    let sys_full = full.system(80).expect("system").expect("frame 81");
+    assert_eq!(format!("{sys_lean:?}"), format!("{sys_full:?}"));
+    let b = lean.take_evaluation().expect("evaluate");
+    assert_eq!(a.geometry.len(), 175);
+    assert!(b.geometry.is_empty(), "no geometry kept");
+    assert_eq!(a.frames.len(), b.frames.len());
+    for (x, y) in a.frames.iter().zip(&b.frames) {
+        assert_eq!(x.status, y.status);
+        assert_eq!(
+            x.x.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+            y.x.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+        );
+    }
+    assert_eq!(format!("{:?}", a.summary), format!("{:?}", b.summary));
+    assert_eq!(a.postures, b.postures);
+    // Taken out, the caches are empty: the next evaluation runs every stage again, the same.
+    assert_eq!(lean.cached(), (false, false, false));
+    let c = lean.evaluate().expect("again");
+    assert_eq!(format!("{:?}", c.summary), format!("{:?}", b.summary));
+}

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Result};
 use clap::Args;
 
-use shoulderlab::export::{system_csv, trial_files, Writer};
+use shoulderlab::export::{system_csv, write_trial_files, Writer};
 use shoulderlab::model::asset::ELEMENT_NAMES;
 use shoulderlab::pipeline::{Evaluation, Pipeline};
 use shoulderlab::scenario::{explain_unsolved, Scenario};
@@ -61,19 +61,29 @@ pub fn run_scenario(
     allow_implausible: bool,
 ) -> Result<Status> {
     let mut p = scenario.pipeline()?;
+    // Nothing is drawn: each frame's geometry is dropped once its frame is solved, which
+    // bounds the memory a long trial holds (the results are the same).
+    p.keep_geometry = false;
     super::args::check_rate(&mut p, allow_implausible)?;
+    // The system to dump is made (and a frame past the end refused) before the solve.
+    let dump = match dump_system {
+        Some(k) => {
+            let Some(sys) = p.system(k.wrapping_sub(1))? else {
+                bail!(
+                    "--dump-system {k}: the trial has frames 1–{} (nothing written)",
+                    p.motion()?.times_s.len()
+                );
+            };
+            Some((k, sys))
+        }
+        None => None,
+    };
     let started = std::time::Instant::now();
-    let eval = p.evaluate()?;
+    // Moved out of the pipeline, not copied: a long trial's results are held once.
+    let eval = p.take_evaluation()?;
     let elapsed = started.elapsed();
     let written = match out {
-        Some((dir, writer)) => Some(write_outputs(
-            scenario,
-            dir,
-            &writer,
-            dump_system,
-            &mut p,
-            &eval,
-        )?),
+        Some((dir, writer)) => Some(write_outputs(scenario, dir, &writer, dump, &eval)?),
         None => None,
     };
     let c = Console::stdout();
@@ -160,33 +170,29 @@ fn write_outputs(
     scenario: &Scenario,
     out: &Path,
     writer: &Writer,
-    dump_system: Option<usize>,
-    p: &mut Pipeline,
+    dump: Option<(usize, shoulderlab::solve::ForceProblem)>,
     eval: &Evaluation,
 ) -> Result<Vec<String>> {
-    let files = trial_files(scenario, eval);
-    let mut texts: Vec<(String, String)> = files
-        .iter()
-        .map(|f| (f.name.to_string(), f.text.clone()))
-        .collect();
     let mut lines = Vec::new();
-    if let Some(k) = dump_system {
-        let Some(sys) = p.system(k.wrapping_sub(1))? else {
-            bail!(
-                "--dump-system {k}: the trial has frames 1–{} (nothing written)",
-                eval.frames.len()
-            );
-        };
-        texts.push((format!("system_frame{k}.csv"), system_csv(&sys)));
+    let dump = dump.map(|(k, sys)| {
         lines.push(format!(
             "wrote system_frame{k}.csv (22 rows × 60 unknowns, then the bounds)"
         ));
-    }
-    let refs: Vec<(&str, &[u8])> = texts
+        (format!("system_frame{k}.csv"), system_csv(&sys))
+    });
+    let names = TRIAL_FILE_NAMES
         .iter()
-        .map(|(n, t)| (n.as_str(), t.as_bytes()))
-        .collect();
-    writer.write_all(out, &refs)?;
+        .copied()
+        .chain(dump.as_ref().map(|(n, _)| n.as_str()));
+    writer.check_set(out, names)?;
+    // The per-frame files are written row by row into their temporaries; the set is put in
+    // place only when every file is written.
+    let mut set = writer.set(out)?;
+    write_trial_files(scenario, eval, &mut set)?;
+    if let Some((name, text)) = &dump {
+        set.add(name, text.as_bytes())?;
+    }
+    set.commit()?;
     lines.push(format!(
         "wrote frames.csv, summary.json, summary.csv, forces.sto in {}",
         out.display()

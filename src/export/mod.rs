@@ -59,7 +59,10 @@ pub use envelope::{envelope_csv, ENVELOPE_COLUMNS};
 pub use study::{element_stem, study_header, study_row, Condition};
 pub use system::system_csv;
 pub use torques::torques_csv;
-pub use trial::{forces_sto, frames_csv, summary_csv, summary_json, trial_files, TrialFile};
+pub use trial::{
+    forces_sto, frames_csv, summary_csv, summary_json, trial_files, write_forces_sto,
+    write_frames_csv, write_trial_files, TrialFile,
+};
 pub use write::{WriteError, Writer};
 
 /// The version of every table and document this module writes (module docs). 2 (issue 16):

@@ -23,6 +23,14 @@ use crate::scenario::Scenario;
 /// element's force [N] and nMFP [%], contact forces [N], stability coefficients, GH force in
 /// glenoid coordinates [N].
 pub fn frames_csv(eval: &Evaluation) -> String {
+    let mut out = Vec::new();
+    // Writing into memory cannot fail.
+    let _ = write_frames_csv(eval, &mut out);
+    String::from_utf8(out).unwrap_or_default()
+}
+
+/// [`frames_csv`] written row by row into `w` (a long trial's table is never held whole).
+pub fn write_frames_csv(eval: &Evaluation, w: &mut dyn std::io::Write) -> std::io::Result<()> {
     let mut h = vec![
         "time_s".to_string(),
         "phase".into(),
@@ -62,6 +70,8 @@ pub fn frames_csv(eval: &Evaluation) -> String {
     let mut out = h.join(",");
     out.push('\n');
     for (i, f) in eval.frames.iter().enumerate() {
+        w.write_all(out.as_bytes())?;
+        out.clear();
         let l = &eval.dynamics.dynamic_loads[i];
         let m = l.shoulder.moment_lab;
         let phase = eval
@@ -109,13 +119,25 @@ pub fn frames_csv(eval: &Evaluation) -> String {
             .collect();
         let _ = writeln!(out, ",{},{},{},\"{}\"", g[0], g[1], g[2], rows.join("; "));
     }
-    out
+    w.write_all(out.as_bytes())
 }
 
 /// OpenSim storage (`.sto`) of the element forces [N] over time (column labels = element
 /// stems), readable by OpenSim's plotting tools. Frames that are not solved are left out (the
 /// format has no empty cell; their times are missing rows).
 pub fn forces_sto(eval: &Evaluation, name: &str) -> String {
+    let mut out = Vec::new();
+    // Writing into memory cannot fail.
+    let _ = write_forces_sto(eval, name, &mut out);
+    String::from_utf8(out).unwrap_or_default()
+}
+
+/// [`forces_sto`] written row by row into `w`.
+pub fn write_forces_sto(
+    eval: &Evaluation,
+    name: &str,
+    w: &mut dyn std::io::Write,
+) -> std::io::Result<()> {
     let mut out = String::new();
     let solved = |f: &&crate::pipeline::FrameResult| {
         f.status.is_solved() && f.x.iter().take(N_ELEMENTS).all(|v| v.is_finite())
@@ -133,11 +155,15 @@ pub fn forces_sto(eval: &Evaluation, name: &str) -> String {
         if !solved(&f) {
             continue;
         }
-        let mut row = vec![eval.times_s[i].to_string()];
-        row.extend(f.x.iter().take(N_ELEMENTS).map(|v| v.to_string()));
-        let _ = writeln!(out, "{}", row.join("\t"));
+        w.write_all(out.as_bytes())?;
+        out.clear();
+        let _ = write!(out, "{}", eval.times_s[i]);
+        for v in f.x.iter().take(N_ELEMENTS) {
+            let _ = write!(out, "\t{v}");
+        }
+        out.push('\n');
     }
-    out
+    w.write_all(out.as_bytes())
 }
 
 /// The summary of one trial as a JSON document (schema in [`crate::export`]): the scenario, the
@@ -226,6 +252,23 @@ pub struct TrialFile {
     pub name: &'static str,
     /// Contents.
     pub text: String,
+}
+
+/// Write the files of one trial ([`trial_files`]) into `set`, the per-frame ones row by row
+/// (nothing the size of the trial is held in memory besides the evaluation).
+pub fn write_trial_files(
+    scenario: &Scenario,
+    eval: &Evaluation,
+    set: &mut super::write::FileSet<'_>,
+) -> Result<(), super::write::WriteError> {
+    set.add_with("frames.csv", &mut |w| write_frames_csv(eval, w))?;
+    let json = serde_json::to_string_pretty(&summary_json(scenario, eval))
+        .unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
+    set.add("summary.json", json.as_bytes())?;
+    set.add("summary.csv", summary_csv(eval).as_bytes())?;
+    set.add_with("forces.sto", &mut |w| {
+        write_forces_sto(eval, "muscle_forces", w)
+    })
 }
 
 /// The files of one trial, in the order they are written: `frames.csv`, `summary.json`,

@@ -245,6 +245,16 @@ pub struct FileSet<'w> {
 impl FileSet<'_> {
     /// Write `bytes` as the set's file `name` (to a temporary until [`FileSet::commit`]).
     pub fn add(&mut self, name: &str, bytes: &[u8]) -> Result<(), WriteError> {
+        self.add_with(name, &mut |w| w.write_all(bytes))
+    }
+
+    /// Write the set's file `name` by `write` into a buffered temporary (until
+    /// [`FileSet::commit`]): a long table goes to disk as it is formatted.
+    pub fn add_with(
+        &mut self,
+        name: &str,
+        write: &mut dyn FnMut(&mut dyn std::io::Write) -> std::io::Result<()>,
+    ) -> Result<(), WriteError> {
         let target = self.dir.join(name);
         if self.staged.iter().any(|(_, t)| *t == target) {
             return Err(WriteError::Duplicate { path: target });
@@ -252,9 +262,9 @@ impl FileSet<'_> {
         self.writer.check(&target)?;
         let tmp = self.dir.join(format!(".{name}.new{}", std::process::id()));
         let result = (|| {
-            let mut f = std::fs::File::create(&tmp)?;
-            f.write_all(bytes)?;
-            f.sync_all()
+            let mut f = std::io::BufWriter::with_capacity(1 << 16, std::fs::File::create(&tmp)?);
+            write(&mut f)?;
+            f.into_inner().map_err(|e| e.into_error())?.sync_all()
         })();
         if let Err(cause) = result {
             let _ = std::fs::remove_file(&tmp);

@@ -90,7 +90,7 @@ pub struct Evaluation {
     pub phases: Option<Vec<Phase>>,
     /// Posture of each frame.
     pub postures: Vec<Posture>,
-    /// Geometry of each frame.
+    /// Geometry of each frame (empty when the pipeline kept none: `Pipeline::keep_geometry`).
     pub geometry: Vec<GeometryFrame>,
     /// Inverse dynamics (dynamic and static).
     pub dynamics: InverseDynamics,

@@ -93,6 +93,12 @@ pub struct Pipeline {
     /// Progress of the current evaluation and its cancel switch (give it a clone to watch or
     /// stop an evaluation from another thread; replace it with a fresh one for the next job).
     pub progress: Progress,
+    /// Keep every frame's geometry and its geometric system (default). Off, for long trials in
+    /// batch (`run`): each chunk's geometry is computed where it is solved and dropped, so the
+    /// memory held per frame is the motion, dynamics and result only, and the evaluation has no
+    /// geometry (nothing to draw); the results are the same bit for bit (the same arithmetic
+    /// in the same chunks), but a change of ϑ recomputes the geometry.
+    pub keep_geometry: bool,
 }
 
 impl Pipeline {
@@ -117,6 +123,7 @@ impl Pipeline {
             parallel: true,
             warm_start_chunk: DEFAULT_WARM_START_CHUNK,
             progress: Progress::new(),
+            keep_geometry: true,
         })
     }
 
@@ -343,18 +350,25 @@ impl Pipeline {
     }
 
     fn ensure_solved(&mut self) -> Result<(), PipelineError> {
-        self.ensure_geometry()?;
+        if self.keep_geometry {
+            self.ensure_geometry()?;
+        } else {
+            self.ensure_motion()?;
+        }
         self.ensure_dynamics()?;
         if let Some(frames) = &self.solved {
             self.progress.start(frames.len(), frames.len());
             return Ok(());
         }
-        let (Some(GeometryStage { systems, .. }), Some((id, _))) = (&self.geometry, &self.dynamics)
+        let (Some(MotionStage { postures, .. }), Some((id, _))) = (&self.motion, &self.dynamics)
         else {
             return Ok(());
         };
+        // The cached systems, or none: each frame's is then made where it is solved.
+        let cached = self.geometry.as_ref().map(|g| g.systems.as_slice());
         let progress = &self.progress;
-        progress.start(systems.len(), 0);
+        let n = postures.len();
+        progress.start(n, 0);
         let loads = if self.trial.dynamic {
             &id.dynamic_loads
         } else {
@@ -363,7 +377,6 @@ impl Pipeline {
         let model = &self.model;
         let params = &self.trial.params;
         let opts = &self.solve_options;
-        let n = systems.len();
         let chunk = self.warm_start_chunk.max(1);
         // One chunk of frames in time order, warm-starting the fast solver
         // ([`crate::solve::FastSolver`]); the problem buffer and the solver's workspace are
@@ -375,15 +388,23 @@ impl Pipeline {
             let mut out = Vec::with_capacity(frames.len());
             for i in frames {
                 progress.check()?;
+                let made;
+                let system = match cached.and_then(|c| c.get(i)) {
+                    Some(g) => g,
+                    None => {
+                        made = geometry_system(model, &model.frame(&postures[i]));
+                        &made
+                    }
+                };
                 let ext = external_loads(&loads[i]);
-                assemble_from(model, &systems[i], &ext, params, &mut problem);
+                assemble_from(model, system, &ext, params, &mut problem);
                 let s = solver.solve_selected(&problem, opts).map_err(|source| {
                     PipelineError::Solve {
                         frame: i + 1,
                         source,
                     }
                 })?;
-                out.push(frame_result(&problem, &systems[i], params, s));
+                out.push(frame_result(&problem, system, params, s));
                 progress.frame_done();
             }
             Ok(out)
@@ -409,10 +430,13 @@ impl Pipeline {
 
     /// The assembled system of frame `i` (0-based) for inspection (`run --dump-system`).
     pub fn system(&mut self, i: usize) -> Result<Option<ForceProblem>, PipelineError> {
-        self.ensure_geometry()?;
+        if self.keep_geometry {
+            self.ensure_geometry()?;
+        } else {
+            self.ensure_motion()?;
+        }
         self.ensure_dynamics()?;
-        let (Some(GeometryStage { systems, .. }), Some((id, _))) = (&self.geometry, &self.dynamics)
-        else {
+        let (Some(m), Some((id, _))) = (&self.motion, &self.dynamics) else {
             return Ok(None);
         };
         let loads = if self.trial.dynamic {
@@ -420,8 +444,16 @@ impl Pipeline {
         } else {
             &id.static_loads
         };
-        let (Some(g), Some(l)) = (systems.get(i), loads.get(i)) else {
+        let (Some(posture), Some(l)) = (m.postures.get(i), loads.get(i)) else {
             return Ok(None);
+        };
+        let made;
+        let g = match self.geometry.as_ref().and_then(|g| g.systems.get(i)) {
+            Some(g) => g,
+            None => {
+                made = geometry_system(&self.model, &self.model.frame(posture));
+                &made
+            }
         };
         let mut problem = empty_problem();
         assemble_from(
@@ -444,22 +476,66 @@ impl Pipeline {
     /// Run the stages that are not cached and return the evaluation.
     pub fn evaluate(&mut self) -> Result<Evaluation, PipelineError> {
         self.ensure_solved()?;
-        let (
-            Some(MotionStage {
-                motion,
-                postures,
-                phases,
-                target_point,
-                ..
-            }),
-            Some(GeometryStage { geometry, .. }),
-            Some((id, load_kg)),
-            Some(frames),
-        ) = (&self.motion, &self.geometry, &self.dynamics, &self.solved)
+        let (Some(m), Some((id, load_kg)), Some(frames)) =
+            (&self.motion, &self.dynamics, &self.solved)
         else {
             unreachable!("ensure_solved fills every stage")
         };
-        let times = &motion.times_s;
+        let (summary, fmax_n) = self.summary_of(m, id, *load_kg, frames)?;
+        let geometry = self
+            .geometry
+            .as_ref()
+            .map(|g| g.geometry.clone())
+            .unwrap_or_default();
+        Ok(Evaluation {
+            target_point: m.target_point,
+            times_s: m.motion.times_s.clone(),
+            phases: m.phases.clone(),
+            postures: m.postures.clone(),
+            geometry,
+            dynamics: id.clone(),
+            frames: frames.clone(),
+            summary,
+            fmax_n,
+            hand_force: self.trial.hand_force,
+        })
+    }
+
+    /// As [`Pipeline::evaluate`], moving the stages' results into the evaluation instead of
+    /// copying them (half the memory for a long trial in batch); the pipeline's caches are
+    /// empty afterwards, so a later call runs every stage again.
+    pub fn take_evaluation(&mut self) -> Result<Evaluation, PipelineError> {
+        self.ensure_solved()?;
+        let (Some(m), Some((id, load_kg)), Some(frames)) =
+            (self.motion.take(), self.dynamics.take(), self.solved.take())
+        else {
+            unreachable!("ensure_solved fills every stage")
+        };
+        let geometry = self.geometry.take().map(|g| g.geometry).unwrap_or_default();
+        let (summary, fmax_n) = self.summary_of(&m, &id, load_kg, &frames)?;
+        Ok(Evaluation {
+            target_point: m.target_point,
+            times_s: m.motion.times_s,
+            phases: m.phases,
+            postures: m.postures,
+            geometry,
+            dynamics: id,
+            frames,
+            summary,
+            fmax_n,
+            hand_force: self.trial.hand_force,
+        })
+    }
+
+    /// The trial's summary over its exertion window (an empty window is an error).
+    fn summary_of(
+        &self,
+        m: &MotionStage,
+        id: &InverseDynamics,
+        load_kg: f64,
+        frames: &[FrameResult],
+    ) -> Result<(TrialSummary, Vec<f64>), PipelineError> {
+        let times = &m.motion.times_s;
         let (first_s, last_s) = (
             times.first().copied().unwrap_or(0.0),
             times.last().copied().unwrap_or(0.0),
@@ -480,9 +556,9 @@ impl Pipeline {
             &self.model,
             &self.trial,
             times,
-            *target_point,
+            m.target_point,
             id,
-            *load_kg,
+            load_kg,
             frames,
             window,
         );
@@ -490,17 +566,6 @@ impl Pipeline {
             frames.first().map(|f| f.x.len()),
             Some(N_UNKNOWNS).filter(|_| !frames.is_empty())
         );
-        Ok(Evaluation {
-            target_point: *target_point,
-            times_s: motion.times_s.clone(),
-            phases: phases.clone(),
-            postures: postures.clone(),
-            geometry: geometry.clone(),
-            dynamics: id.clone(),
-            frames: frames.clone(),
-            summary,
-            fmax_n,
-            hand_force: self.trial.hand_force,
-        })
+        Ok((summary, fmax_n))
     }
 }
