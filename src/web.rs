@@ -7,7 +7,9 @@
 //! app on the canvas; the fragment rewritten as the user edits the scenario; and
 //! `window.shoulderlab_state`, a JSON object the page and its end-to-end test read:
 //! `solved` (solves shown so far), `frames`, `mode` (`trial` or `posture`), `backend` (`WebGPU` or `WebGL2`), `fragment`,
-//! `error`, `status`, `solve_ms`, `first_solved_ms` (page clock [ms] when the first solve was
+//! `error`, `status`, `bones` (the bones the 3D view shows: `anatomical` once the meshes fetched
+//! beside the module have arrived and View ▸ Anatomical bones is on, else `procedural`; null
+//! before the first solve), `solve_ms`, `first_solved_ms` (page clock [ms] when the first solve was
 //! shown), `frame` (the cursor's frame), `nmfp_at_cursor` and `peak_nmfp` (38 muscles, the forces
 //! the list, plots and colours show), `checksum` (their sum over all frames) and `viewport`
 //! (where the 3D view is, `[x0, y0, x1, y1]` in CSS pixels at zoom 1) and `camera` (`yaw`,
@@ -198,6 +200,7 @@ impl WebApp {
             "file": s.file.as_ref().map(|f| f.display().to_string()),
             "error": a.error,
             "status": a.status,
+            "bones": a.bones_shown().map(|b| b.name()),
             "solve_ms": solve_ms,
             "first_solved_ms": self.first_solved_ms,
             "frame": frame,

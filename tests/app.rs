@@ -2,7 +2,8 @@
 //! GPU): snapshots of the default screen, after ϑ = 0.4, scrubbed to the hold, a muscle
 //! selected; state checks for the slider, the cursor, infeasible settings and a malformed
 //! motion file; posture mode (its screen, the switch to it and back, the trial's hold, the hand
-//! dragged, an unsolved posture) and the hand force by magnitude and direction.
+//! dragged, an unsolved posture) and the hand force by magnitude and direction; bone meshes
+//! that arrive after the first solve (the browser's fetch).
 #![cfg(feature = "gui")]
 
 use std::time::Duration;
@@ -10,9 +11,12 @@ use std::time::Duration;
 use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
+use shoulderlab::app::platform::BrowserError;
 use shoulderlab::app::ShoulderApp;
+use shoulderlab::model::bone_mesh::DEFAULT_BONE_MESHES;
 use shoulderlab::motion::reach::{grip_position, max_reach};
 use shoulderlab::scenario::{Load as LoadInput, Mode, Scenario, DEFAULT_POSTURE, DEFAULT_TARGET};
+use shoulderlab::scene::BoneStyle;
 
 const SOLVE: Duration = Duration::from_secs(120);
 
@@ -626,4 +630,61 @@ fn a_pinned_result_is_compared_with_what_is_shown() {
     h.run_steps(2);
     assert!(h.state().pinned.is_none());
     assert_eq!(h.state().reference().map(|r| r.1), Some("previous"));
+}
+
+/// The browser fetches the anatomical bone meshes beside its module, after the first solve:
+/// until they arrive, or when they do not, the view shows the procedural bones (with a status
+/// message, not an error); when they arrive the shown result gets them without a new solve,
+/// and View ▸ Anatomical bones still switches between the two.
+#[test]
+fn bone_meshes_that_arrive_later_are_shown_without_a_new_solve() {
+    let mut h = harness();
+    assert_eq!(h.state().bones_shown(), Some(BoneStyle::Anatomical));
+    // As in the browser before the fetch: the result has no anatomical meshes.
+    h.state_mut().current.as_mut().expect("solved").anatomical = None;
+    h.run_steps(2);
+    assert_eq!(h.state().bones_shown(), Some(BoneStyle::Procedural));
+    for bad in [
+        Err(BrowserError::from("cannot fetch pkg/bones.slbm: blocked")),
+        Ok(b"SLBM but not really".to_vec()),
+    ] {
+        h.state_mut().receive_bone_meshes(bad);
+        h.run_steps(2);
+        let app = h.state();
+        assert_eq!(app.bones_shown(), Some(BoneStyle::Procedural));
+        assert!(app.status.contains("procedural bones"), "{}", app.status);
+        assert!(app.error.is_none(), "{:?}", app.error);
+    }
+    let evaluation = h
+        .state()
+        .current
+        .as_ref()
+        .expect("solved")
+        .evaluation
+        .clone();
+    h.state_mut()
+        .receive_bone_meshes(Ok(DEFAULT_BONE_MESHES.to_vec()));
+    h.run_steps(2);
+    let app = h.state();
+    assert_eq!(app.bones_shown(), Some(BoneStyle::Anatomical));
+    let shown = &app.current.as_ref().expect("solved").evaluation;
+    assert!(std::sync::Arc::ptr_eq(shown, &evaluation), "no new solve");
+    assert!(!app.solving());
+    h.state_mut().settings.bones = BoneStyle::Procedural;
+    h.run_steps(1);
+    assert_eq!(h.state().bones_shown(), Some(BoneStyle::Procedural));
+    h.state_mut().settings.bones = BoneStyle::Anatomical;
+    h.run_steps(1);
+    assert_eq!(h.state().bones_shown(), Some(BoneStyle::Anatomical));
+    // Another subject's model gets them too.
+    let s = Scenario {
+        subject: shoulderlab::model::subject::Subject::female_mean(),
+        ..h.state().settings.scenario.clone()
+    };
+    h.state_mut().set_scenario(s);
+    assert!(h.state_mut().wait_for_solve(SOLVE));
+    h.run_steps(2);
+    let app = h.state();
+    assert_eq!(app.settings.scenario.subject.name, "female-mean");
+    assert_eq!(app.bones_shown(), Some(BoneStyle::Anatomical));
 }

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Build the browser version of ShoulderLab into web/pkg (then serve web/ with web/serve.sh).
+# Build the browser version of ShoulderLab into web/pkg (then serve web/ with web/serve.sh): the
+# module, its JS, and the anatomical bone meshes (bones.slbm, with their notice), which the page
+# fetches beside the module.
 #
 # Needs (installs nothing itself):
 # - Debian's Rust, which can build std for wasm32 from source (rustup's toolchains here have no
@@ -90,6 +92,11 @@ if [ "${WASM_KEEP_NAMES:-0}" = 1 ]; then names=(); fi
 wasm-bindgen --target web --no-typescript "${names[@]}" --out-dir web/pkg --out-name shoulderlab "$wasm"
 size=$(stat -c %s web/pkg/shoulderlab_bg.wasm)
 echo "web/build.sh: web/pkg/shoulderlab_bg.wasm is $size bytes ($(awk "BEGIN { printf \"%.1f\", $size / 1048576 }") MiB)"
+# The anatomical bone meshes are not in the module: the page fetches them beside it
+# (src/app/platform/web.rs), with the notice of the DAS4 meshes they are derived from.
+cp assets/model/bones.slbm web/pkg/bones.slbm
+cp assets/model/LICENSE-DAS4 web/pkg/LICENSE-DAS4
+echo "web/build.sh: web/pkg/bones.slbm (the anatomical bone meshes, fetched by the page) is $(stat -c %s web/pkg/bones.slbm) bytes"
 
 if [ -n "$dist" ]; then
   mkdir -p "$dist"
@@ -99,7 +106,10 @@ if [ -n "$dist" ]; then
   cat >"$dist/.shoulderlab-dist" <<'NOTE'
 Written by ShoulderLab's web/build.sh --dist. Serve this folder as static files; the host must
 send pkg/shoulderlab_bg.wasm as application/wasm (for streaming instantiation) and
-pkg/shoulderlab.js as text/javascript. Share links are fragments (#subject=...) of index.html.
+pkg/shoulderlab.js as text/javascript. The page fetches pkg/bones.slbm (the anatomical bone
+meshes, beside the module; any type will do, application/octet-stream is right; without it the
+page shows the procedural bones); pkg/LICENSE-DAS4 is the notice of the meshes they are derived
+from. Share links are fragments (#subject=...) of index.html.
 NOTE
-  echo "web/build.sh: wrote a static site into $dist (index.html, pkg/)"
+  echo "web/build.sh: wrote a static site into $dist (index.html, pkg/ with the module and bones.slbm)"
 fi

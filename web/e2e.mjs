@@ -4,14 +4,18 @@
 //
 // Usage: node web/e2e.mjs BASE_URL OUT_DIR   (web/e2e.sh builds, serves and calls this)
 //
-// Each run: waits for the first solved frame (window.shoulderlab_state, published by src/web.rs),
-// checks the backend, then the pixels of a screenshot (not blank; bone colours and viridis muscle
-// colours in the 3D view, the plots drawn); changes ϑ through the URL fragment and checks that
+// Each run: first a load with the request for the bone meshes (pkg/bones.slbm) blocked, as the
+// page was before it fetched them: procedural bones, a warning, no error page, and its first
+// solved frame timed. Then a normal load: waits for the first solved frame
+// (window.shoulderlab_state, published by src/web.rs), checks the backend, that bones.slbm was
+// fetched beside the module and the view switched to the anatomical bones without a new solve,
+// then the pixels of a screenshot (not blank; bone colours and viridis muscle colours in the 3D
+// view, the plots drawn); changes ϑ through the URL fragment and checks that
 // the displayed forces changed; reloads without the fragment and finds the scenario in local
 // storage; refuses a bad link; feeds a malformed TRC and a malformed C3D to the page's file
 // input and finds the error in the app with nothing crashed; opens a valid TRC through File ▸
 // Open motion file… and finds it solved; downloads the tables and a PNG of the view and checks
-// them. No console
+// them; turns View ▸ Anatomical bones off and on again. No console
 // error, page error or request off 127.0.0.1 is allowed. Writes screenshots and results.json
 // (timings) to OUT_DIR, and ends with "N passed, N failed".
 
@@ -227,6 +231,8 @@ async function clickAt(page, x, y) {
   await frames(page, 3);
 }
 // Open the File menu and wait until it is drawn.
+// View ▸ "Anatomical bones (DAS4 meshes)" in the open View menu.
+const VIEW_ANATOMICAL = [90, 182];
 async function fileMenu(page) {
   await clickAt(page, 19, 12);
   await page.waitForTimeout(300);
@@ -234,14 +240,12 @@ async function fileMenu(page) {
 }
 
 const scenario = "subject=male-mean&az=0&el=35&dist=85&load=25&theta=1";
-
-for (const mode of modes) {
-  if (only && !only.includes(mode.name)) continue;
-  console.log(`--- ${mode.name} ---`);
-  const r = {};
-  results.modes[mode.name] = r;
-  const profile = mkdtempSync(join(tmpdir(), `shoulderlab-e2e-${mode.name}-`));
-  const context = await chromium.launchPersistentContext(profile, {
+// The bone meshes, fetched beside the module (web/build.sh copies them into pkg/).
+const bonesUrl = new URL("pkg/bones.slbm", base).href;
+const bonesBytes = readFileSync(join(here, "..", "assets", "model", "bones.slbm")).length;
+const isBonesUrl = (u) => u.split(/[?#]/)[0].endsWith("/bones.slbm");
+const launch = (profile, mode) =>
+  chromium.launchPersistentContext(profile, {
     executablePath: "/usr/bin/chromium",
     headless: true,
     args: mode.args,
@@ -249,6 +253,79 @@ for (const mode of modes) {
     deviceScaleFactor: 1,
     acceptDownloads: true,
   });
+// Only 127.0.0.1 (and data:, blob:) may be asked for; what else is asked for goes to `offsite`.
+const localOnly = (context, offsite) =>
+  context.route("**/*", (route) => {
+    const url = new URL(route.request().url());
+    if (url.hostname === "127.0.0.1" || url.protocol === "data:" || url.protocol === "blob:") {
+      return route.continue();
+    }
+    offsite.push(url.href);
+    return route.abort();
+  });
+
+for (const mode of modes) {
+  if (only && !only.includes(mode.name)) continue;
+  console.log(`--- ${mode.name} ---`);
+  const r = {};
+  results.modes[mode.name] = r;
+  // 0. bones.slbm blocked (the page as it was before it fetched the meshes), in a fresh profile
+  // as the normal load below: procedural bones, a warning, no error; its first solved frame.
+  {
+    const profile = mkdtempSync(join(tmpdir(), `shoulderlab-e2e-${mode.name}-blocked-`));
+    const context = await launch(profile, mode);
+    const errors = [];
+    const blockedLogged = [];
+    const warnings = [];
+    const offsite = [];
+    let asked = 0;
+    try {
+      const page = context.pages()[0] ?? (await context.newPage());
+      page.on("console", (m) => {
+        // The browser logs the blocked request itself ("Failed to load resource"): expected.
+        if (m.type() === "error" && (isBonesUrl(m.location().url ?? "") || m.text().includes("bones.slbm"))) {
+          blockedLogged.push(m.text());
+        } else if (m.type() === "error") errors.push(`console: ${m.text()}`);
+        if (m.type() === "warning") warnings.push(m.text());
+      });
+      page.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
+      page.on("crash", () => errors.push("the page crashed"));
+      await localOnly(context, offsite);
+      await page.route((u) => isBonesUrl(u.href), (route) => {
+        asked++;
+        return route.abort();
+      });
+      await page.goto(`${base}#${scenario}`);
+      let s = await waitSolved(page, 0, 240_000);
+      r.blocked_first_solved_page_ms = s.first_solved_ms;
+      r.blocked_first_solve_ms = s.solve_ms;
+      check(`${mode.name}: bones.slbm blocked: first solved frame`, s.solved >= 1 && s.frames > 0,
+        `solve ${s.solve_ms?.toFixed(0)} ms, shown at ${s.first_solved_ms?.toFixed(0)} ms after navigation`);
+      await page.waitForFunction(() => window.shoulderlab_state?.status?.includes("procedural bones"), null, { timeout: 30_000 });
+      await frames(page, 4);
+      s = await state(page);
+      const warned = warnings.find((w) => w.includes("bone meshes did not load") && w.includes("bones.slbm"));
+      const page_error = await page.evaluate(() => document.getElementById("loading")?.className === "error");
+      check(`${mode.name}: bones.slbm blocked: procedural bones, a warning and its status, no error`,
+        asked >= 1 && s.bones === "procedural" && s.error === null && warned !== undefined && !page_error,
+        `asked ${asked}×, bones ${s.bones}, status "${s.status}", warning "${warned}"`);
+      const img = decodePng(await page.screenshot({ path: join(outDir, `${mode.name}-bones-blocked.png`) }));
+      const view = analyse(img, s.viewport);
+      check(`${mode.name}: bones.slbm blocked: the view shows bones and muscles`, view.bone > 500 && view.viridis > 100,
+        `${view.bone} bone px, ${view.viridis} viridis px`);
+    } catch (e) {
+      check(`${mode.name}: the run with bones.slbm blocked finished`, false, e.message.split("\n")[0]);
+    } finally {
+      check(`${mode.name}: bones.slbm blocked: no console or page errors but the blocked request's`, errors.length === 0,
+        [...errors.slice(0, 5), ...blockedLogged.slice(0, 1).map((t) => `(expected: ${t})`)].join(" | "));
+      check(`${mode.name}: bones.slbm blocked: no requests off 127.0.0.1`, offsite.length === 0, offsite.slice(0, 3).join(" "));
+      await context.close();
+      rmSync(profile, { recursive: true, force: true });
+    }
+  }
+
+  const profile = mkdtempSync(join(tmpdir(), `shoulderlab-e2e-${mode.name}-`));
+  const context = await launch(profile, mode);
   const errors = [];
   const offsite = [];
   try {
@@ -258,26 +335,44 @@ for (const mode of modes) {
     });
     page.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
     page.on("crash", () => errors.push("the page crashed"));
-    await context.route("**/*", (route) => {
-      const url = new URL(route.request().url());
-      if (url.hostname === "127.0.0.1" || url.protocol === "data:" || url.protocol === "blob:") {
-        return route.continue();
-      }
-      offsite.push(url.href);
-      return route.abort();
+    await localOnly(context, offsite);
+    const bonesAnswers = [];
+    page.on("response", (a) => {
+      if (isBonesUrl(a.url())) bonesAnswers.push(a);
+    });
+    page.on("requestfailed", (q) => {
+      if (isBonesUrl(q.url())) errors.push(`request failed: ${q.url()} ${q.failure()?.errorText}`);
     });
 
-    // 1. The first solved frame.
+    // 1. The first solved frame; the bone meshes arrive and are shown without a new solve.
     const t0 = Date.now();
     await page.goto(`${base}#${scenario}`);
     let s = await waitSolved(page, 0, 240_000);
     r.first_solved_wall_ms = Date.now() - t0;
     r.first_solved_page_ms = s.first_solved_ms;
     r.first_solve_ms = s.solve_ms;
+    r.bones_at_first_solved = s.bones;
     check(`${mode.name}: first solved frame`, s.solved >= 1 && s.frames > 0,
-      `${s.frames} frames, solve ${s.solve_ms?.toFixed(0)} ms, shown at ${s.first_solved_ms?.toFixed(0)} ms after navigation`);
+      `${s.frames} frames, solve ${s.solve_ms?.toFixed(0)} ms, shown at ${s.first_solved_ms?.toFixed(0)} ms after navigation` +
+        ` (${r.blocked_first_solved_page_ms?.toFixed(0)} ms with bones.slbm blocked)`);
     check(`${mode.name}: backend is ${mode.backend}`, s.backend === mode.backend, `got ${s.backend}`);
     check(`${mode.name}: no error shown`, s.error === null, `${s.error}`);
+    const firstSolved = s.solved;
+    await page.waitForFunction(() => {
+      if (window.shoulderlab_state?.bones !== "anatomical") return false;
+      window.__anatomical_at = performance.now();
+      return true;
+    }, null, { timeout: 30_000, polling: "raf" });
+    r.anatomical_page_ms = await page.evaluate(() => window.__anatomical_at);
+    s = await state(page);
+    const answer = bonesAnswers[0];
+    const body = answer ? await answer.body().catch(() => null) : null;
+    check(`${mode.name}: bones.slbm is fetched beside the module`,
+      bonesAnswers.length === 1 && answer.url() === bonesUrl && answer.status() === 200 && body?.length === bonesBytes,
+      `${bonesAnswers.length} answer(s): ${answer?.url()} ${answer?.status()}, ${body?.length} bytes`);
+    check(`${mode.name}: the view switches to the anatomical bones without a new solve`,
+      s.bones === "anatomical" && s.solved === firstSolved && !s.solving && s.error === null,
+      `${r.bones_at_first_solved} at the first solved frame, anatomical at ${r.anatomical_page_ms?.toFixed(0)} ms; ${s.solved} solve(s) shown`);
     await frames(page, 4);
     s = await state(page);
     const shot1 = await page.screenshot({ path: join(outDir, `${mode.name}-theta1.png`) });
@@ -415,6 +510,21 @@ for (const mode of modes) {
         exportedView.bone > 1000 && exportedView.viridis > 100,
       `${exported.width}×${exported.height}, ${exportedView.bone} bone px, ${exportedView.viridis} viridis px`);
 
+    // 7. View ▸ Anatomical bones off and on again (menu positions as for the File menu).
+    await clickAt(page, 56, 12); // View
+    await page.waitForTimeout(300);
+    await frames(page, 3);
+    await page.screenshot({ path: join(outDir, `${mode.name}-view-menu.png`) });
+    await clickAt(page, VIEW_ANATOMICAL[0], VIEW_ANATOMICAL[1]);
+    await frames(page, 3);
+    const off = (await state(page)).bones;
+    await clickAt(page, VIEW_ANATOMICAL[0], VIEW_ANATOMICAL[1]);
+    await frames(page, 3);
+    const on = (await state(page)).bones;
+    await clickAt(page, 1300, 12); // the empty menu bar: the menu closes
+    check(`${mode.name}: View ▸ Anatomical bones turns them off and on`, off === "procedural" && on === "anatomical",
+      `off: ${off}, on: ${on}`);
+
     check(`${mode.name}: the page is alive`, (await page.evaluate(() => 1 + 1)) === 2);
   } catch (e) {
     check(`${mode.name}: the run finished`, false, e.message.split("\n")[0]);
@@ -491,6 +601,12 @@ if (!only || only.includes("touch")) {
   }
 }
 
+for (const [name, r] of Object.entries(results.modes)) {
+  if (r.first_solved_page_ms === undefined) continue;
+  console.log(`${name}: first solved frame ${r.first_solved_page_ms?.toFixed(0)} ms after navigation with the ` +
+    `bone meshes fetched (anatomical at ${r.anatomical_page_ms?.toFixed(0)} ms), ` +
+    `${r.blocked_first_solved_page_ms?.toFixed(0)} ms with bones.slbm blocked`);
+}
 writeFileSync(join(outDir, "results.json"), JSON.stringify(results, null, 2));
 console.log(JSON.stringify(results, null, 2));
 if (failures.length) console.log(`failed: ${failures.join("; ")}`);

@@ -17,6 +17,7 @@ class Handler(http.server.SimpleHTTPRequestHandler):
         ".wasm": "application/wasm",
         ".js": "text/javascript",
         ".html": "text/html; charset=utf-8",
+        ".slbm": "application/octet-stream",
     }
 
     def end_headers(self):

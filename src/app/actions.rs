@@ -5,11 +5,14 @@
 //! In: user actions (from the panels, keys and tests). Out: the app's state changes.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::time::Duration;
 
+use super::platform::{self, BrowserError};
 use super::{solver, ShoulderApp};
+use crate::model::bone_mesh::BoneMeshAsset;
 use crate::scenario::Scenario;
-use crate::scene::{self, BoneStyle, Scene, SceneOptions, SceneSource};
+use crate::scene::{self, BoneMeshes, BoneStyle, Scene, SceneOptions, SceneSource};
 
 impl ShoulderApp {
     /// Ask for the current scenario to be solved (superseding any solve in flight).
@@ -47,7 +50,11 @@ impl ShoulderApp {
 
     pub(super) fn accept(&mut self, d: solver::Done) {
         match d.result {
-            Ok(solved) => {
+            Ok(mut solved) => {
+                // A job sent before the bone meshes arrived (the browser) comes without them.
+                if solved.anatomical.is_none() {
+                    solved.anatomical = self.solver.anatomical_for(&solved.model);
+                }
                 let e = &solved.evaluation;
                 let bad = e.summary.infeasible_frames;
                 let posture_unsolved =
@@ -201,16 +208,57 @@ impl ShoulderApp {
         }
     }
 
+    /// The bone meshes of the shown result in the style chosen (View ▸ Anatomical bones), or
+    /// its procedural ones while the anatomical are not there (the browser, before they arrive).
+    fn shown_bones(&self) -> Option<&BoneMeshes> {
+        let s = self.current.as_ref()?;
+        Some(match (&s.anatomical, self.settings.bones) {
+            (Some(a), BoneStyle::Anatomical) => a,
+            _ => &s.bones,
+        })
+    }
+
+    /// The style of the bones the 3D view shows (None: no result yet).
+    pub fn bones_shown(&self) -> Option<BoneStyle> {
+        self.shown_bones().map(|b| b.style)
+    }
+
+    /// The anatomical bone meshes that the platform delivered after the start (the browser
+    /// fetches `bones.slbm` beside its module), or why they did not arrive. Decoded, they go to
+    /// the solver for every later model, and the results kept (shown, ghost, pinned) get them
+    /// for their models at once, without a new solve. Missing or unreadable meshes leave the
+    /// procedural bones, with a warning in the console and the status line.
+    pub fn receive_bone_meshes(&mut self, bytes: Result<Vec<u8>, BrowserError>) {
+        let asset = match bytes.map_err(|e| e.to_string()).and_then(|b| {
+            BoneMeshAsset::decode(&b).map_err(|e| format!("bones.slbm is unreadable: {e}"))
+        }) {
+            Ok(a) => Arc::new(a),
+            Err(e) => {
+                platform::warn(&format!(
+                    "the anatomical bone meshes did not load, the procedural bones are shown: {e}"
+                ));
+                self.status = "procedural bones shown: the anatomical meshes did not load".into();
+                return;
+            }
+        };
+        self.solver.set_bone_meshes(asset);
+        for s in [&mut self.current, &mut self.previous, &mut self.pinned]
+            .into_iter()
+            .flatten()
+            .filter(|s| s.anatomical.is_none())
+        {
+            s.anatomical = self.solver.anatomical_for(&s.model);
+        }
+        self.last_scene = None;
+    }
+
     /// The scene at the cursor.
     pub fn scene(&self, aspect: f32) -> Option<Scene> {
         let s = self.current.as_ref()?;
         let src = SceneSource {
             model: &s.model,
             evaluation: &s.evaluation,
-            bones: match (&s.anatomical, self.settings.bones) {
-                (Some(a), BoneStyle::Anatomical) => a,
-                _ => &s.bones,
-            },
+            bones: self.shown_bones()?,
             stability_multiplier: s.scenario.theta,
         };
         let options = SceneOptions {

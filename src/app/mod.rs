@@ -158,6 +158,14 @@ impl ShoulderApp {
 impl eframe::App for ShoulderApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
+        // Bone meshes the platform fetched (the browser), taken once a result is shown (or
+        // none is awaited), so that the first solved frame waits for nothing more.
+        if self.current.is_some() || !self.solving() {
+            if let Some(bytes) = self.platform.take_bone_meshes(&ctx) {
+                self.receive_bone_meshes(bytes);
+                ctx.request_repaint();
+            }
+        }
         if self.poll_solver() {
             ctx.request_repaint();
         }

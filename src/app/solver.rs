@@ -9,14 +9,20 @@
 //! code inline. A posture (posture mode) comes with its [`StaticHoldReport`].
 //! A newer job cancels the one in flight at its next frame ([`Progress`]) and replaces any
 //! queued one; the worker reports how many frames are solved so far.
+//!
+//! Anatomical bone meshes: on the desktop the embedded asset gives every model its meshes; in
+//! the browser the asset arrives later (fetched beside the module), and from then on each job
+//! carries it ([`FetchedBones`]), so that the cached model and every later one get their
+//! meshes (those the app already built for a shown model are adopted, not built again).
 
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Duration;
 
-use super::platform::{Instant, Worker};
+use super::platform::{Instant, Worker, EMBEDS_BONE_MESHES};
 use crate::export::static_hold::StaticHoldReport;
 use crate::model::asset::{AssetError, ModelAsset};
+use crate::model::bone_mesh::BoneMeshAsset;
 use crate::model::geometry::Model;
 use crate::model::rhythm::{AlphaCForm, DickersonRhythm};
 use crate::model::subject::Subject;
@@ -71,6 +77,29 @@ pub struct Job {
     pub motion: Option<Motion>,
     /// Its progress and cancel switch.
     pub progress: Progress,
+    /// The anatomical bone meshes that arrived after the start (the browser's fetch), if any.
+    pub bone_meshes: Option<FetchedBones>,
+}
+
+/// Anatomical bone meshes that arrived after the start (the browser fetches them beside its
+/// module): the asset, for every later model, and the meshes the app already built from it
+/// for the models it shows.
+#[derive(Clone)]
+pub struct FetchedBones {
+    /// The decoded asset.
+    pub asset: Arc<BoneMeshAsset>,
+    /// Meshes built for these models (compared by pointer).
+    pub built: Vec<(Arc<Model>, Arc<BoneMeshes>)>,
+}
+
+impl FetchedBones {
+    /// The anatomical meshes of `m`: the ones already built for it, or new ones.
+    pub fn meshes_for(&self, m: &Arc<Model>) -> Arc<BoneMeshes> {
+        match self.built.iter().find(|(b, _)| Arc::ptr_eq(b, m)) {
+            Some((_, meshes)) => meshes.clone(),
+            None => Arc::new(BoneMeshes::anatomical(m, &self.asset)),
+        }
+    }
 }
 
 /// Keeps a pipeline per mode between jobs (trial, posture) and a model per subject.
@@ -135,8 +164,13 @@ impl SolveCore {
                 return Err(e.into());
             }
         };
-        let (model, (bones, anatomical)) = match &self.model {
+        let fetched = job.bone_meshes.as_ref();
+        let (model, (bones, anatomical)) = match &mut self.model {
             Some((s, a, m, b)) if *s == trial.subject && *a == trial.alpha_c => {
+                // Meshes that arrived since the model was built.
+                if let (None, Some(f)) = (&b.1, fetched) {
+                    b.1 = Some(f.meshes_for(m));
+                }
                 (m.clone(), b.clone())
             }
             _ => {
@@ -146,8 +180,12 @@ impl SolveCore {
                 m.rhythm = Box::new(DickersonRhythm {
                     alpha_c: trial.alpha_c,
                 });
-                let bones = (Arc::new(BoneMeshes::procedural(&m)), anatomical_meshes(&m));
                 let m = Arc::new(m);
+                let anatomical = match fetched {
+                    Some(f) => Some(f.meshes_for(&m)),
+                    None => anatomical_meshes(&m),
+                };
+                let bones = (Arc::new(BoneMeshes::procedural(&m)), anatomical);
                 self.model = Some((
                     trial.subject.clone(),
                     trial.alpha_c,
@@ -179,6 +217,9 @@ type ModelBones = (Arc<BoneMeshes>, Option<Arc<BoneMeshes>>);
 /// The anatomical meshes of `m` from the embedded asset (none in the browser, which fetches
 /// the asset, or if the asset cannot be read: the procedural bones are shown then).
 fn anatomical_meshes(m: &Model) -> Option<Arc<BoneMeshes>> {
+    if !EMBEDS_BONE_MESHES {
+        return None;
+    }
     match BoneMeshes::of_style(m, BoneStyle::Anatomical) {
         (b, None) if b.style == BoneStyle::Anatomical => Some(Arc::new(b)),
         _ => None,
@@ -218,6 +259,8 @@ pub struct Solver {
     pub pending: Option<(u64, Instant)>,
     /// Progress of the awaited job.
     progress: Option<Progress>,
+    /// Anatomical bone meshes that arrived after the start, sent with every job.
+    bone_meshes: Option<FetchedBones>,
 }
 
 impl Default for Solver {
@@ -235,6 +278,7 @@ impl Solver {
             next_id: 0,
             pending: None,
             progress: None,
+            bone_meshes: None,
         }
     }
 
@@ -259,6 +303,7 @@ impl Solver {
             scenario,
             motion,
             progress,
+            bone_meshes: self.bone_meshes.clone(),
         });
         self.pending = Some((id, Instant::now()));
         id
@@ -306,9 +351,93 @@ impl Solver {
         None
     }
 
+    /// Anatomical bone meshes that arrived after the start: every later job's model gets its
+    /// meshes from them. No job is requested.
+    pub fn set_bone_meshes(&mut self, asset: Arc<BoneMeshAsset>) {
+        self.bone_meshes = Some(FetchedBones {
+            asset,
+            built: Vec::new(),
+        });
+    }
+
+    /// The anatomical meshes of `m` from the meshes that arrived after the start (None before
+    /// they did), built once per model: the solver's cache adopts them with the next job.
+    pub fn anatomical_for(&mut self, m: &Arc<Model>) -> Option<Arc<BoneMeshes>> {
+        let bones = self.bone_meshes.as_mut()?;
+        let meshes = bones.meshes_for(m);
+        if !bones.built.iter().any(|(b, _)| Arc::ptr_eq(b, m)) {
+            // The models of the results the app keeps (shown, ghost, pinned) at most.
+            if bones.built.len() >= 3 {
+                bones.built.remove(0);
+            }
+            bones.built.push((m.clone(), meshes.clone()));
+        }
+        Some(meshes)
+    }
+
     /// Keep a motion read in memory, so that scenarios naming `path` solve it.
     pub fn add_memory_file(&mut self, path: PathBuf, motion: Motion) {
         self.memory_files.retain(|(p, _)| *p != path);
         self.memory_files.push((path, motion));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::bone_mesh::DEFAULT_BONE_MESHES;
+    use crate::scenario::Mode;
+
+    fn job(scenario: &Scenario, bone_meshes: Option<FetchedBones>) -> Job {
+        Job {
+            id: 1,
+            scenario: scenario.clone(),
+            motion: None,
+            progress: Progress::new(),
+            bone_meshes,
+        }
+    }
+
+    /// As in the browser: the model is cached before the meshes arrive; then the cached model
+    /// adopts the meshes the app built for it, and another subject's model gets its own.
+    #[test]
+    fn fetched_bone_meshes_reach_the_cached_model_and_later_ones() {
+        let mut core = SolveCore::new();
+        let posture = Scenario {
+            mode: Mode::Posture,
+            ..Scenario::default()
+        };
+        core.solve(&job(&posture, None)).expect("solved");
+        // The browser has no embedded meshes: the cached model has none yet.
+        if let Some((.., bones)) = &mut core.model {
+            bones.1 = None;
+        }
+        let first = core.solve(&job(&posture, None)).expect("solved");
+        assert!(first.anatomical.is_none());
+        // The meshes arrive; the app builds them for the model it shows.
+        let mut solver = Solver::new();
+        solver.set_bone_meshes(Arc::new(
+            BoneMeshAsset::decode(DEFAULT_BONE_MESHES).expect("asset"),
+        ));
+        let built = solver.anatomical_for(&first.model).expect("meshes");
+        let fetched = solver.bone_meshes.clone();
+        let again = core.solve(&job(&posture, fetched.clone())).expect("solved");
+        assert!(Arc::ptr_eq(&again.model, &first.model));
+        let adopted = again.anatomical.expect("anatomical meshes");
+        assert!(Arc::ptr_eq(&adopted, &built), "adopted, not built again");
+        let other = Scenario {
+            subject: Subject::female_mean(),
+            ..posture
+        };
+        let later = core.solve(&job(&other, fetched)).expect("solved");
+        let meshes = later
+            .anatomical
+            .expect("anatomical meshes for a later model");
+        assert_eq!(meshes.style, BoneStyle::Anatomical);
+        assert!(!Arc::ptr_eq(&meshes, &built));
+        assert!(
+            later.model.scale < first.model.scale,
+            "the other subject's own model"
+        );
     }
 }

@@ -10,11 +10,15 @@
 //!   [`PlatformState::take_picked`]), saving exports ([`PlatformState::save_all`]: into the
 //!   export folder, or as downloads) and a PNG of the view ([`PlatformState::render_png`]:
 //!   at once on the desktop; read back from the GPU without blocking in the browser, then
-//!   [`PlatformState::poll_png`]);
+//!   [`PlatformState::poll_png`]) and the anatomical bone meshes
+//!   ([`PlatformState::take_bone_meshes`]: nothing on the desktop, which embeds them
+//!   ([`EMBEDS_BONE_MESHES`]); in the browser the bytes of `bones.slbm`, fetched beside the
+//!   module, once they have arrived, or why they did not);
 //! - [`Worker`]: a background job runner — a thread on the desktop; in the browser the same job
 //!   inline, one frame after its request;
 //! - [`Instant`] (std's clock panics in the browser; web-time is the same API on the page's
-//!   clock), [`run_window`], and the constants [`HAS_FOLDERS`], [`SAVE_VERB`],
+//!   clock), [`run_window`], [`warn`] (a warning for the console: stderr, or the browser's
+//!   console), and the constants [`HAS_FOLDERS`], [`SAVE_VERB`],
 //!   [`SAVED_VERB`] and [`MAX_IMAGE_SIDE`] that the menus show, and how many lines of the
 //!   reach envelope one worker step takes ([`ENVELOPE_LINES_PER_STEP`]).
 
@@ -22,16 +26,16 @@
 pub mod native;
 #[cfg(not(target_arch = "wasm32"))]
 pub use native::{
-    run_window, Instant, PlatformState, Worker, ENVELOPE_LINES_PER_STEP, HAS_FOLDERS,
-    MAX_IMAGE_SIDE, SAVED_VERB, SAVE_VERB,
+    run_window, warn, Instant, PlatformState, Worker, EMBEDS_BONE_MESHES, ENVELOPE_LINES_PER_STEP,
+    HAS_FOLDERS, MAX_IMAGE_SIDE, SAVED_VERB, SAVE_VERB,
 };
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 #[cfg(target_arch = "wasm32")]
 pub use web::{
-    run_window, Instant, PlatformState, Worker, ENVELOPE_LINES_PER_STEP, HAS_FOLDERS,
-    MAX_IMAGE_SIDE, SAVED_VERB, SAVE_VERB,
+    run_window, warn, Instant, PlatformState, Worker, EMBEDS_BONE_MESHES, ENVELOPE_LINES_PER_STEP,
+    HAS_FOLDERS, MAX_IMAGE_SIDE, SAVED_VERB, SAVE_VERB,
 };
 
 /// How File ▸ Open was answered.

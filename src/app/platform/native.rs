@@ -1,6 +1,6 @@
 //! The desktop side of the platform seam ([`super`]): a worker thread, the app's own file
 //! dialog (no system picker), exports written into the export folder, PNGs rendered at once,
-//! and a window of its own.
+//! bone meshes embedded in the program, and a window of its own.
 //!
 //! In: jobs, export bytes, scenes to render. Out: finished jobs from the thread; files
 //! written; images; the window.
@@ -27,6 +27,14 @@ pub const MAX_IMAGE_SIDE: u32 = 8192;
 /// Lines of the reach envelope's grid per worker step: all of them (the worker thread spreads
 /// them over the cores).
 pub const ENVELOPE_LINES_PER_STEP: usize = usize::MAX;
+
+/// The anatomical bone meshes are embedded in the program (the solver reads them).
+pub const EMBEDS_BONE_MESHES: bool = true;
+
+/// A warning for the console: stderr.
+pub fn warn(message: &str) {
+    eprintln!("shoulderlab: warning: {message}");
+}
 
 /// The desktop keeps nothing of its own in the app.
 #[derive(Default)]
@@ -77,6 +85,14 @@ impl PlatformState {
 
     /// Nothing is ever pending on the desktop.
     pub fn poll_png(&mut self, _ctx: &egui::Context) -> Option<Result<RgbaImage, RenderError>> {
+        None
+    }
+
+    /// Nothing arrives: the bone meshes are embedded ([`EMBEDS_BONE_MESHES`]).
+    pub fn take_bone_meshes(
+        &mut self,
+        _ctx: &egui::Context,
+    ) -> Option<Result<Vec<u8>, super::BrowserError>> {
         None
     }
 }

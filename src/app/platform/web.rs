@@ -1,11 +1,14 @@
 //! The browser side of the platform seam ([`super`]), wasm only: the page's file picker feeds
 //! picked motion files to the app, exports leave as downloads, a PNG of the view is read back
-//! from the GPU without blocking, and the solve runs inline on the page's one thread.
+//! from the GPU without blocking, the anatomical bone meshes are fetched beside the module, and
+//! the solve runs inline on the page's one thread.
 //!
 //! In: the `<input type="file" id="motion-file">` of `web/index.html` (made here if the page
 //! has none); its files are read asynchronously and wait in an inbox that the app empties once
-//! per frame. Out: a download (a Blob behind a temporary object URL and an `<a download>`);
-//! jobs, one frame after their request.
+//! per frame. `bones.slbm` ([`BONE_MESHES_FILE`]), fetched when the app starts from beside the
+//! module's JS (`pkg/`, where `web/build.sh` copies it; the URL is resolved against the
+//! module's own, so a site under a sub-path works), waits likewise. Out: a download (a Blob
+//! behind a temporary object URL and an `<a download>`); jobs, one frame after their request.
 
 use std::cell::RefCell;
 use std::path::Path;
@@ -25,6 +28,76 @@ use crate::scene::Scene;
 
 /// Id of the file input element.
 pub const FILE_INPUT_ID: &str = "motion-file";
+
+/// The anatomical bone meshes' file, beside the module (`web/build.sh` copies
+/// `assets/model/bones.slbm` into `pkg/`).
+pub const BONE_MESHES_FILE: &str = "bones.slbm";
+
+/// The bone meshes are not in the wasm: the page fetches them ([`BONE_MESHES_FILE`]).
+pub const EMBEDS_BONE_MESHES: bool = false;
+
+/// A warning for the browser's console.
+pub fn warn(message: &str) {
+    log::warn!("{message}");
+}
+
+#[wasm_bindgen]
+extern "C" {
+    /// The URL of the module's JS glue (`pkg/shoulderlab.js`), which the bone meshes lie beside.
+    #[wasm_bindgen(thread_local_v2, js_namespace = ["import", "meta"], js_name = url)]
+    static MODULE_URL: String;
+}
+
+/// What the fetch of the bone meshes delivered (taken once), and whom to wake then.
+#[derive(Default)]
+struct BoneMeshFetch {
+    arrived: Rc<RefCell<Option<Result<Vec<u8>, BrowserError>>>>,
+    wake: Rc<RefCell<Option<egui::Context>>>,
+}
+
+impl BoneMeshFetch {
+    /// Start fetching [`BONE_MESHES_FILE`] beside the module.
+    fn start() -> Self {
+        let fetch = Self::default();
+        let (arrived, wake) = (fetch.arrived.clone(), fetch.wake.clone());
+        wasm_bindgen_futures::spawn_local(async move {
+            let got = fetch_beside_module(BONE_MESHES_FILE).await;
+            *arrived.borrow_mut() = Some(got);
+            if let Some(ctx) = wake.borrow().as_ref() {
+                ctx.request_repaint();
+            }
+        });
+        fetch
+    }
+}
+
+/// The bytes of `file`, resolved against the module's URL.
+async fn fetch_beside_module(file: &str) -> Result<Vec<u8>, BrowserError> {
+    use wasm_bindgen_futures::JsFuture;
+    let base = MODULE_URL.with(Clone::clone);
+    let url = web_sys::Url::new_with_base(file, &base)
+        .map_err(|e| format!("cannot resolve {file} against {base}: {}", js_error(&e)))?
+        .href();
+    let failed = |e: String| BrowserError(format!("cannot fetch {url}: {e}"));
+    let window = web_sys::window().ok_or_else(|| failed("no window".into()))?;
+    let response: web_sys::Response = JsFuture::from(window.fetch_with_str(&url))
+        .await
+        .map_err(|e| failed(js_error(&e)))?
+        .dyn_into()
+        .map_err(|_| failed("the answer is not a Response".into()))?;
+    if !response.ok() {
+        return Err(failed(format!(
+            "the server answered {} {}",
+            response.status(),
+            response.status_text()
+        )));
+    }
+    let body = response.array_buffer().map_err(|e| failed(js_error(&e)))?;
+    let buf = JsFuture::from(body)
+        .await
+        .map_err(|e| failed(js_error(&e)))?;
+    Ok(js_sys::Uint8Array::new(&buf).to_vec())
+}
 
 /// The page's file input and what it has delivered.
 pub struct WebIo {
@@ -197,10 +270,12 @@ pub const MAX_IMAGE_SIDE: u32 = 4096;
 /// that a frame is drawn between steps and the page stays responsive.
 pub const ENVELOPE_LINES_PER_STEP: usize = 2;
 
-/// What the browser keeps in the app: the file picker and a PNG export waiting for the GPU.
+/// What the browser keeps in the app: the file picker, a PNG export waiting for the GPU and
+/// the fetch of the bone meshes.
 pub struct PlatformState {
     io: WebIo,
     png: Option<(Offscreen, PendingImage)>,
+    bones: BoneMeshFetch,
 }
 
 impl Default for PlatformState {
@@ -210,12 +285,25 @@ impl Default for PlatformState {
 }
 
 impl PlatformState {
-    /// Attach to the page's file input.
+    /// Attach to the page's file input; start fetching the bone meshes.
     pub fn new() -> Self {
         Self {
             io: WebIo::new(),
             png: None,
+            bones: BoneMeshFetch::start(),
         }
+    }
+
+    /// The bytes of the bone meshes fetched beside the module, or why they did not arrive,
+    /// once; `ctx` is woken when they arrive.
+    pub fn take_bone_meshes(
+        &mut self,
+        ctx: &egui::Context,
+    ) -> Option<Result<Vec<u8>, BrowserError>> {
+        if self.bones.wake.borrow().is_none() {
+            *self.bones.wake.borrow_mut() = Some(ctx.clone());
+        }
+        self.bones.arrived.borrow_mut().take()
     }
 
     /// File ▸ Open: the browser's own picker; what it reads arrives through
