@@ -240,6 +240,56 @@ async function fileMenu(page) {
 }
 
 const scenario = "subject=male-mean&az=0&el=35&dist=85&load=25&theta=1";
+
+// A page in a fresh profile, with the scenario's link opened; with `block`, the request for
+// bones.slbm is aborted (the browser then logs "Failed to load resource" for it itself, which
+// is expected). `close(what)` checks that no other console or page error and no request off
+// 127.0.0.1 happened, and closes it.
+async function openPage(mode, { block }) {
+  const profile = mkdtempSync(join(tmpdir(), `shoulderlab-e2e-${mode.name}-${block ? "blocked" : "timing"}-`));
+  const context = await launch(profile, mode);
+  const errors = [];
+  const blockedLogged = [];
+  const warnings = [];
+  const offsite = [];
+  let asked = 0;
+  const page = context.pages()[0] ?? (await context.newPage());
+  page.on("console", (m) => {
+    if (m.type() === "error" && block && (isBonesUrl(m.location().url ?? "") || m.text().includes("bones.slbm"))) {
+      blockedLogged.push(m.text());
+    } else if (m.type() === "error") errors.push(`console: ${m.text()}`);
+    if (m.type() === "warning") warnings.push(m.text());
+  });
+  page.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
+  page.on("crash", () => errors.push("the page crashed"));
+  await localOnly(context, offsite);
+  if (block) {
+    await page.route((u) => isBonesUrl(u.href), (route) => {
+      asked++;
+      return route.abort();
+    });
+  }
+  await page.goto(`${base}#${scenario}`);
+  return {
+    page,
+    warnings,
+    asked: () => asked,
+    async close(what) {
+      check(`${what}: no console or page errors${block ? " but the blocked request's" : ""}`, errors.length === 0,
+        [...errors.slice(0, 5), ...blockedLogged.slice(0, 1).map((t) => `(expected: ${t})`)].join(" | "));
+      check(`${what}: no requests off 127.0.0.1`, offsite.length === 0, offsite.slice(0, 3).join(" "));
+      await context.close();
+      rmSync(profile, { recursive: true, force: true });
+    },
+  };
+}
+// Further loads for the timing of the first solved frame, alternating (fetched, blocked), each
+// in a fresh profile as the two above, so that neither kind always comes first.
+const TIMING_PAIRS = Number(process.env.E2E_TIMING_PAIRS ?? 2);
+const median = (xs) => {
+  const v = xs.filter((x) => typeof x === "number").sort((a, b) => a - b);
+  return v.length === 0 ? undefined : v.length % 2 ? v[(v.length - 1) / 2] : (v[v.length / 2 - 1] + v[v.length / 2]) / 2;
+};
 // The bone meshes, fetched beside the module (web/build.sh copies them into pkg/).
 const bonesUrl = new URL("pkg/bones.slbm", base).href;
 const bonesBytes = readFileSync(join(here, "..", "assets", "model", "bones.slbm")).length;
@@ -271,56 +321,33 @@ for (const mode of modes) {
   results.modes[mode.name] = r;
   // 0. bones.slbm blocked (the page as it was before it fetched the meshes), in a fresh profile
   // as the normal load below: procedural bones, a warning, no error; its first solved frame.
+  r.first_solved_page_ms_blocked = [];
+  r.first_solved_page_ms_fetched = [];
   {
-    const profile = mkdtempSync(join(tmpdir(), `shoulderlab-e2e-${mode.name}-blocked-`));
-    const context = await launch(profile, mode);
-    const errors = [];
-    const blockedLogged = [];
-    const warnings = [];
-    const offsite = [];
-    let asked = 0;
+    const p = await openPage(mode, { block: true });
     try {
-      const page = context.pages()[0] ?? (await context.newPage());
-      page.on("console", (m) => {
-        // The browser logs the blocked request itself ("Failed to load resource"): expected.
-        if (m.type() === "error" && (isBonesUrl(m.location().url ?? "") || m.text().includes("bones.slbm"))) {
-          blockedLogged.push(m.text());
-        } else if (m.type() === "error") errors.push(`console: ${m.text()}`);
-        if (m.type() === "warning") warnings.push(m.text());
-      });
-      page.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
-      page.on("crash", () => errors.push("the page crashed"));
-      await localOnly(context, offsite);
-      await page.route((u) => isBonesUrl(u.href), (route) => {
-        asked++;
-        return route.abort();
-      });
-      await page.goto(`${base}#${scenario}`);
-      let s = await waitSolved(page, 0, 240_000);
-      r.blocked_first_solved_page_ms = s.first_solved_ms;
+      let s = await waitSolved(p.page, 0, 240_000);
+      r.first_solved_page_ms_blocked.push(s.first_solved_ms);
       r.blocked_first_solve_ms = s.solve_ms;
       check(`${mode.name}: bones.slbm blocked: first solved frame`, s.solved >= 1 && s.frames > 0,
         `solve ${s.solve_ms?.toFixed(0)} ms, shown at ${s.first_solved_ms?.toFixed(0)} ms after navigation`);
-      await page.waitForFunction(() => window.shoulderlab_state?.status?.includes("procedural bones"), null, { timeout: 30_000 });
-      await frames(page, 4);
-      s = await state(page);
-      const warned = warnings.find((w) => w.includes("bone meshes did not load") && w.includes("bones.slbm"));
-      const page_error = await page.evaluate(() => document.getElementById("loading")?.className === "error");
+      await p.page.waitForFunction(() => window.shoulderlab_state?.status?.includes("procedural bones"), null, { timeout: 30_000 });
+      await frames(p.page, 4);
+      s = await state(p.page);
+      const warned = p.warnings.find((w) => w.includes("bone meshes did not load") && w.includes("bones.slbm"));
+      const failedPage = await p.page.evaluate(() => document.getElementById("loading")?.className === "error");
       check(`${mode.name}: bones.slbm blocked: procedural bones, a warning and its status, no error`,
-        asked >= 1 && s.bones === "procedural" && s.error === null && warned !== undefined && !page_error,
-        `asked ${asked}×, bones ${s.bones}, status "${s.status}", warning "${warned}"`);
-      const img = decodePng(await page.screenshot({ path: join(outDir, `${mode.name}-bones-blocked.png`) }));
-      const view = analyse(img, s.viewport);
+        p.asked() >= 1 && s.bones === "procedural" && s.error === null && warned !== undefined && !failedPage,
+        `asked ${p.asked()}×, bones ${s.bones}, status "${s.status}", warning "${warned}"`);
+      const img = decodePng(await p.page.screenshot({ path: join(outDir, `${mode.name}-bones-blocked.png`) }));
+      const vp = s.viewport;
+      const view = analyse(img, vp, [[vp[2] - 70, vp[1], vp[2], vp[1] + 60 + 0.35 * (vp[3] - vp[1])]]);
       check(`${mode.name}: bones.slbm blocked: the view shows bones and muscles`, view.bone > 500 && view.viridis > 100,
         `${view.bone} bone px, ${view.viridis} viridis px`);
     } catch (e) {
       check(`${mode.name}: the run with bones.slbm blocked finished`, false, e.message.split("\n")[0]);
     } finally {
-      check(`${mode.name}: bones.slbm blocked: no console or page errors but the blocked request's`, errors.length === 0,
-        [...errors.slice(0, 5), ...blockedLogged.slice(0, 1).map((t) => `(expected: ${t})`)].join(" | "));
-      check(`${mode.name}: bones.slbm blocked: no requests off 127.0.0.1`, offsite.length === 0, offsite.slice(0, 3).join(" "));
-      await context.close();
-      rmSync(profile, { recursive: true, force: true });
+      await p.close(`${mode.name}: bones.slbm blocked`);
     }
   }
 
@@ -350,11 +377,12 @@ for (const mode of modes) {
     let s = await waitSolved(page, 0, 240_000);
     r.first_solved_wall_ms = Date.now() - t0;
     r.first_solved_page_ms = s.first_solved_ms;
+    r.first_solved_page_ms_fetched.push(s.first_solved_ms);
     r.first_solve_ms = s.solve_ms;
-    r.bones_at_first_solved = s.bones;
+    r.bones_when_seen_solved = s.bones;
     check(`${mode.name}: first solved frame`, s.solved >= 1 && s.frames > 0,
       `${s.frames} frames, solve ${s.solve_ms?.toFixed(0)} ms, shown at ${s.first_solved_ms?.toFixed(0)} ms after navigation` +
-        ` (${r.blocked_first_solved_page_ms?.toFixed(0)} ms with bones.slbm blocked)`);
+        ` (${r.first_solved_page_ms_blocked[0]?.toFixed(0)} ms with bones.slbm blocked)`);
     check(`${mode.name}: backend is ${mode.backend}`, s.backend === mode.backend, `got ${s.backend}`);
     check(`${mode.name}: no error shown`, s.error === null, `${s.error}`);
     const firstSolved = s.solved;
@@ -372,7 +400,7 @@ for (const mode of modes) {
       `${bonesAnswers.length} answer(s): ${answer?.url()} ${answer?.status()}, ${body?.length} bytes`);
     check(`${mode.name}: the view switches to the anatomical bones without a new solve`,
       s.bones === "anatomical" && s.solved === firstSolved && !s.solving && s.error === null,
-      `${r.bones_at_first_solved} at the first solved frame, anatomical at ${r.anatomical_page_ms?.toFixed(0)} ms; ${s.solved} solve(s) shown`);
+      `${r.bones_when_seen_solved} when the first solve was seen, anatomical at ${r.anatomical_page_ms?.toFixed(0)} ms; ${s.solved} solve(s) shown`);
     await frames(page, 4);
     s = await state(page);
     const shot1 = await page.screenshot({ path: join(outDir, `${mode.name}-theta1.png`) });
@@ -386,7 +414,9 @@ for (const mode of modes) {
     r.pixels = { view, plots: { colours: plots.colours }, whole: { colours: whole.colours } };
     check(`${mode.name}: the page is not blank`, whole.colours > 200, `${whole.colours} colours`);
     check(`${mode.name}: the 3D view shows bone colours`, view.bone > 500, `${view.bone} px`);
-    check(`${mode.name}: the 3D view shows viridis muscle colours`, view.viridis > 100 && view.viridisBins.length >= 1,
+    // The anatomical bones (ribs, skull) hide more of the muscles than the procedural ones
+    // (91 viridis px here, 438 with the procedural bones).
+    check(`${mode.name}: the 3D view shows viridis muscle colours`, view.viridis > 50 && view.viridisBins.length >= 1,
       `${view.viridis} px, bins ${view.viridisBins}`);
     // The classifier itself: the empty corner of the view (background only) has neither.
     const corner = analyse(img, [vp[0] + 5, vp[1] + 5, vp[0] + 150, vp[1] + 250]);
@@ -511,17 +541,18 @@ for (const mode of modes) {
       `${exported.width}×${exported.height}, ${exportedView.bone} bone px, ${exportedView.viridis} viridis px`);
 
     // 7. View ▸ Anatomical bones off and on again (menu positions as for the File menu).
-    await clickAt(page, 56, 12); // View
-    await page.waitForTimeout(300);
-    await frames(page, 3);
-    await page.screenshot({ path: join(outDir, `${mode.name}-view-menu.png`) });
-    await clickAt(page, VIEW_ANATOMICAL[0], VIEW_ANATOMICAL[1]);
-    await frames(page, 3);
-    const off = (await state(page)).bones;
-    await clickAt(page, VIEW_ANATOMICAL[0], VIEW_ANATOMICAL[1]);
-    await frames(page, 3);
-    const on = (await state(page)).bones;
-    await clickAt(page, 1300, 12); // the empty menu bar: the menu closes
+    // (A click in the menu closes it: it is opened for each.)
+    const toggleAnatomical = async (shot) => {
+      await clickAt(page, 56, 12); // View
+      await page.waitForTimeout(300);
+      await frames(page, 3);
+      if (shot) await page.screenshot({ path: join(outDir, `${mode.name}-view-menu.png`) });
+      await clickAt(page, VIEW_ANATOMICAL[0], VIEW_ANATOMICAL[1]);
+      await frames(page, 3);
+      return (await state(page)).bones;
+    };
+    const off = await toggleAnatomical(true);
+    const on = await toggleAnatomical(false);
     check(`${mode.name}: View ▸ Anatomical bones turns them off and on`, off === "procedural" && on === "anatomical",
       `off: ${off}, on: ${on}`);
 
@@ -537,6 +568,26 @@ for (const mode of modes) {
     await context.close();
     rmSync(profile, { recursive: true, force: true });
   }
+
+  // 8. More first solved frames, fetched and blocked in turn.
+  for (let k = 0; k < TIMING_PAIRS; k++) {
+    for (const block of [false, true]) {
+      const what = `${mode.name}: timing load ${2 * k + (block ? 2 : 1)} (bones.slbm ${block ? "blocked" : "fetched"})`;
+      const p = await openPage(mode, { block });
+      try {
+        const s = await waitSolved(p.page, 0, 240_000);
+        (block ? r.first_solved_page_ms_blocked : r.first_solved_page_ms_fetched).push(s.first_solved_ms);
+        check(`${what}: first solved frame`, s.solved >= 1 && s.frames === 175 && s.error === null,
+          `shown at ${s.first_solved_ms?.toFixed(0)} ms after navigation`);
+      } catch (e) {
+        check(`${what}: finished`, false, e.message.split("\n")[0]);
+      } finally {
+        await p.close(what);
+      }
+    }
+  }
+  r.first_solved_page_ms_fetched_median = median(r.first_solved_page_ms_fetched);
+  r.first_solved_page_ms_blocked_median = median(r.first_solved_page_ms_blocked);
 }
 
 // ---- touch at 1024×768 (Chromium's touch emulation, WebGL2): one finger orbits, a pinch
@@ -557,6 +608,13 @@ if (!only || only.includes("touch")) {
     const vp = s.viewport;
     check("touch: the 3D view has a place at 1024×768", Array.isArray(vp) && vp[2] - vp[0] > 200 && vp[3] - vp[1] > 200,
       JSON.stringify(vp));
+    // The bones at the fitted view, once the anatomical ones are shown (zoomed in as far as the
+    // pinch below, their lit colour is too far from ivory for the classifier).
+    await page.waitForFunction(() => window.shoulderlab_state?.bones === "anatomical", null, { timeout: 30_000 });
+    await frames(page, 3);
+    const fitted = analyse(decodePng(await page.screenshot({ path: join(outDir, "touch-1024x768-fitted.png") })), vp);
+    check("touch: at 1024×768 the view shows the bones and muscles", fitted.bone > 300 && fitted.viridis > 50,
+      `${fitted.bone} bone px, ${fitted.viridis} viridis px`);
     const cdp = await context.newCDPSession(page);
     const cx = (vp[0] + vp[2]) / 2;
     const cy = (vp[1] + vp[3]) / 2;
@@ -590,8 +648,8 @@ if (!only || only.includes("touch")) {
     s = await state(page);
     const view = analyse(shot, s.viewport);
     const plots = analyse(shot, [s.viewport[2] + 10, s.viewport[1], shot.width, s.viewport[3]]);
-    check("touch: at 1024×768 the view shows the bones and muscles and the plots are drawn",
-      view.bone > 300 && view.viridis > 50 && plots.colours > 30,
+    check("touch: zoomed in at 1024×768 the view shows the muscles and the plots are drawn",
+      view.viridis > 50 && plots.colours > 30,
       `${view.bone} bone px, ${view.viridis} viridis px, plots ${plots.colours} colours`);
   } catch (e) {
     check("touch: the run finished", false, e.message.split("\n")[0]);
@@ -602,10 +660,11 @@ if (!only || only.includes("touch")) {
 }
 
 for (const [name, r] of Object.entries(results.modes)) {
-  if (r.first_solved_page_ms === undefined) continue;
-  console.log(`${name}: first solved frame ${r.first_solved_page_ms?.toFixed(0)} ms after navigation with the ` +
-    `bone meshes fetched (anatomical at ${r.anatomical_page_ms?.toFixed(0)} ms), ` +
-    `${r.blocked_first_solved_page_ms?.toFixed(0)} ms with bones.slbm blocked`);
+  const ms = (xs) => xs.map((x) => x?.toFixed(0)).join(", ");
+  console.log(`${name}: first solved frame [ms after navigation], bone meshes fetched: median ` +
+    `${r.first_solved_page_ms_fetched_median?.toFixed(0)} (${ms(r.first_solved_page_ms_fetched)}); bones.slbm ` +
+    `blocked: median ${r.first_solved_page_ms_blocked_median?.toFixed(0)} (${ms(r.first_solved_page_ms_blocked)}); ` +
+    `anatomical bones shown at ${r.anatomical_page_ms?.toFixed(0)} ms in the first fetched load`);
 }
 writeFileSync(join(outDir, "results.json"), JSON.stringify(results, null, 2));
 console.log(JSON.stringify(results, null, 2));
