@@ -1,7 +1,8 @@
 // A picture of any scenario of the browser build: opens URL (a served page, with its share-link
 // fragment) in Debian's headless Chromium through playwright-core, waits in real time until the
 // app has shown a solved trial (window.shoulderlab_state, published by src/web.rs, as e2e.mjs
-// waits) and two more frames are drawn, then writes the page as a PNG.
+// waits) with its anatomical bones (fetched beside the module) and two more frames are drawn,
+// then writes the page as a PNG.
 //
 // Usage: node web/screenshot.mjs URL OUT.png [WIDTHxHEIGHT] [webgl2|webgpu]   (web/screenshot.sh)
 
@@ -45,7 +46,18 @@ try {
     const s = window.shoulderlab_state;
     return s && ((s.solved >= 1 && !s.solving) || s.error);
   }, null, { timeout: 120_000, polling: "raf" });
-  const s = await page.evaluate(() => window.shoulderlab_state);
+  let s = await page.evaluate(() => window.shoulderlab_state);
+  // The anatomical bones, fetched beside the module, replace the procedural ones a frame or two
+  // after the first solve (or the status says they did not load).
+  if (!s.error) {
+    await page
+      .waitForFunction(() => {
+        const s = window.shoulderlab_state;
+        return s.bones === "anatomical" || s.status.includes("procedural bones");
+      }, null, { timeout: 30_000, polling: "raf" })
+      .catch(() => console.error("web/screenshot: the anatomical bones did not arrive in 30 s"));
+    s = await page.evaluate(() => window.shoulderlab_state);
+  }
   // Two more frames, so the solved trial is drawn, not only published.
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   await page.screenshot({ path: out });
@@ -53,7 +65,7 @@ try {
     console.error(`web/screenshot: the page reports an error (the picture shows it): ${s.error}`);
     code = 1;
   } else {
-    console.log(`wrote ${out} (${width}x${height}, ${backend}: ${s.frames} frames, solve ${Math.round(s.solve_ms ?? 0)} ms)`);
+    console.log(`wrote ${out} (${width}x${height}, ${backend}: ${s.frames} frames, solve ${Math.round(s.solve_ms ?? 0)} ms, ${s.bones} bones)`);
   }
   if (errors.length) {
     console.error(`web/screenshot: page errors:\n${errors.join("\n")}`);
