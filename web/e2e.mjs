@@ -4,14 +4,18 @@
 //
 // Usage: node web/e2e.mjs BASE_URL OUT_DIR   (web/e2e.sh builds, serves and calls this)
 //
-// Each run: waits for the first solved frame (window.shoulderlab_state, published by src/web.rs),
-// checks the backend, then the pixels of a screenshot (not blank; bone colours and viridis muscle
-// colours in the 3D view, the plots drawn); changes ϑ through the URL fragment and checks that
+// Each run: first a load with the request for the bone meshes (pkg/bones.slbm) blocked, as the
+// page was before it fetched them: procedural bones, a warning, no error page, and its first
+// solved frame timed. Then a normal load: waits for the first solved frame
+// (window.shoulderlab_state, published by src/web.rs), checks the backend, that bones.slbm was
+// fetched beside the module and the view switched to the anatomical bones without a new solve,
+// then the pixels of a screenshot (not blank; bone colours and viridis muscle colours in the 3D
+// view, the plots drawn); changes ϑ through the URL fragment and checks that
 // the displayed forces changed; reloads without the fragment and finds the scenario in local
 // storage; refuses a bad link; feeds a malformed TRC and a malformed C3D to the page's file
 // input and finds the error in the app with nothing crashed; opens a valid TRC through File ▸
 // Open motion file… and finds it solved; downloads the tables and a PNG of the view and checks
-// them. No console
+// them; turns View ▸ Anatomical bones off and on again. No console
 // error, page error or request off 127.0.0.1 is allowed. Writes screenshots and results.json
 // (timings) to OUT_DIR, and ends with "N passed, N failed".
 
@@ -227,6 +231,8 @@ async function clickAt(page, x, y) {
   await frames(page, 3);
 }
 // Open the File menu and wait until it is drawn.
+// View ▸ "Anatomical bones (DAS4 meshes)" in the open View menu.
+const VIEW_ANATOMICAL = [90, 182];
 async function fileMenu(page) {
   await clickAt(page, 19, 12);
   await page.waitForTimeout(300);
@@ -235,13 +241,61 @@ async function fileMenu(page) {
 
 const scenario = "subject=male-mean&az=0&el=35&dist=85&load=25&theta=1";
 
-for (const mode of modes) {
-  if (only && !only.includes(mode.name)) continue;
-  console.log(`--- ${mode.name} ---`);
-  const r = {};
-  results.modes[mode.name] = r;
-  const profile = mkdtempSync(join(tmpdir(), `shoulderlab-e2e-${mode.name}-`));
-  const context = await chromium.launchPersistentContext(profile, {
+// A page in a fresh profile, with the scenario's link opened; with `block`, the request for
+// bones.slbm is aborted (the browser then logs "Failed to load resource" for it itself, which
+// is expected). `close(what)` checks that no other console or page error and no request off
+// 127.0.0.1 happened, and closes it.
+async function openPage(mode, { block }) {
+  const profile = mkdtempSync(join(tmpdir(), `shoulderlab-e2e-${mode.name}-${block ? "blocked" : "timing"}-`));
+  const context = await launch(profile, mode);
+  const errors = [];
+  const blockedLogged = [];
+  const warnings = [];
+  const offsite = [];
+  let asked = 0;
+  const page = context.pages()[0] ?? (await context.newPage());
+  page.on("console", (m) => {
+    if (m.type() === "error" && block && (isBonesUrl(m.location().url ?? "") || m.text().includes("bones.slbm"))) {
+      blockedLogged.push(m.text());
+    } else if (m.type() === "error") errors.push(`console: ${m.text()}`);
+    if (m.type() === "warning") warnings.push(m.text());
+  });
+  page.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
+  page.on("crash", () => errors.push("the page crashed"));
+  await localOnly(context, offsite);
+  if (block) {
+    await page.route((u) => isBonesUrl(u.href), (route) => {
+      asked++;
+      return route.abort();
+    });
+  }
+  await page.goto(`${base}#${scenario}`);
+  return {
+    page,
+    warnings,
+    asked: () => asked,
+    async close(what) {
+      check(`${what}: no console or page errors${block ? " but the blocked request's" : ""}`, errors.length === 0,
+        [...errors.slice(0, 5), ...blockedLogged.slice(0, 1).map((t) => `(expected: ${t})`)].join(" | "));
+      check(`${what}: no requests off 127.0.0.1`, offsite.length === 0, offsite.slice(0, 3).join(" "));
+      await context.close();
+      rmSync(profile, { recursive: true, force: true });
+    },
+  };
+}
+// Further loads for the timing of the first solved frame, alternating (fetched, blocked), each
+// in a fresh profile as the two above, so that neither kind always comes first.
+const TIMING_PAIRS = Number(process.env.E2E_TIMING_PAIRS ?? 2);
+const median = (xs) => {
+  const v = xs.filter((x) => typeof x === "number").sort((a, b) => a - b);
+  return v.length === 0 ? undefined : v.length % 2 ? v[(v.length - 1) / 2] : (v[v.length / 2 - 1] + v[v.length / 2]) / 2;
+};
+// The bone meshes, fetched beside the module (web/build.sh copies them into pkg/).
+const bonesUrl = new URL("pkg/bones.slbm", base).href;
+const bonesBytes = readFileSync(join(here, "..", "assets", "model", "bones.slbm")).length;
+const isBonesUrl = (u) => u.split(/[?#]/)[0].endsWith("/bones.slbm");
+const launch = (profile, mode) =>
+  chromium.launchPersistentContext(profile, {
     executablePath: "/usr/bin/chromium",
     headless: true,
     args: mode.args,
@@ -249,6 +303,56 @@ for (const mode of modes) {
     deviceScaleFactor: 1,
     acceptDownloads: true,
   });
+// Only 127.0.0.1 (and data:, blob:) may be asked for; what else is asked for goes to `offsite`.
+const localOnly = (context, offsite) =>
+  context.route("**/*", (route) => {
+    const url = new URL(route.request().url());
+    if (url.hostname === "127.0.0.1" || url.protocol === "data:" || url.protocol === "blob:") {
+      return route.continue();
+    }
+    offsite.push(url.href);
+    return route.abort();
+  });
+
+for (const mode of modes) {
+  if (only && !only.includes(mode.name)) continue;
+  console.log(`--- ${mode.name} ---`);
+  const r = {};
+  results.modes[mode.name] = r;
+  // 0. bones.slbm blocked (the page as it was before it fetched the meshes), in a fresh profile
+  // as the normal load below: procedural bones, a warning, no error; its first solved frame.
+  r.first_solved_page_ms_blocked = [];
+  r.first_solved_page_ms_fetched = [];
+  {
+    const p = await openPage(mode, { block: true });
+    try {
+      let s = await waitSolved(p.page, 0, 240_000);
+      r.first_solved_page_ms_blocked.push(s.first_solved_ms);
+      r.blocked_first_solve_ms = s.solve_ms;
+      check(`${mode.name}: bones.slbm blocked: first solved frame`, s.solved >= 1 && s.frames > 0,
+        `solve ${s.solve_ms?.toFixed(0)} ms, shown at ${s.first_solved_ms?.toFixed(0)} ms after navigation`);
+      await p.page.waitForFunction(() => window.shoulderlab_state?.status?.includes("procedural bones"), null, { timeout: 30_000 });
+      await frames(p.page, 4);
+      s = await state(p.page);
+      const warned = p.warnings.find((w) => w.includes("bone meshes did not load") && w.includes("bones.slbm"));
+      const failedPage = await p.page.evaluate(() => document.getElementById("loading")?.className === "error");
+      check(`${mode.name}: bones.slbm blocked: procedural bones, a warning and its status, no error`,
+        p.asked() >= 1 && s.bones === "procedural" && s.error === null && warned !== undefined && !failedPage,
+        `asked ${p.asked()}×, bones ${s.bones}, status "${s.status}", warning "${warned}"`);
+      const img = decodePng(await p.page.screenshot({ path: join(outDir, `${mode.name}-bones-blocked.png`) }));
+      const vp = s.viewport;
+      const view = analyse(img, vp, [[vp[2] - 70, vp[1], vp[2], vp[1] + 60 + 0.35 * (vp[3] - vp[1])]]);
+      check(`${mode.name}: bones.slbm blocked: the view shows bones and muscles`, view.bone > 500 && view.viridis > 100,
+        `${view.bone} bone px, ${view.viridis} viridis px`);
+    } catch (e) {
+      check(`${mode.name}: the run with bones.slbm blocked finished`, false, e.message.split("\n")[0]);
+    } finally {
+      await p.close(`${mode.name}: bones.slbm blocked`);
+    }
+  }
+
+  const profile = mkdtempSync(join(tmpdir(), `shoulderlab-e2e-${mode.name}-`));
+  const context = await launch(profile, mode);
   const errors = [];
   const offsite = [];
   try {
@@ -258,26 +362,45 @@ for (const mode of modes) {
     });
     page.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
     page.on("crash", () => errors.push("the page crashed"));
-    await context.route("**/*", (route) => {
-      const url = new URL(route.request().url());
-      if (url.hostname === "127.0.0.1" || url.protocol === "data:" || url.protocol === "blob:") {
-        return route.continue();
-      }
-      offsite.push(url.href);
-      return route.abort();
+    await localOnly(context, offsite);
+    const bonesAnswers = [];
+    page.on("response", (a) => {
+      if (isBonesUrl(a.url())) bonesAnswers.push(a);
+    });
+    page.on("requestfailed", (q) => {
+      if (isBonesUrl(q.url())) errors.push(`request failed: ${q.url()} ${q.failure()?.errorText}`);
     });
 
-    // 1. The first solved frame.
+    // 1. The first solved frame; the bone meshes arrive and are shown without a new solve.
     const t0 = Date.now();
     await page.goto(`${base}#${scenario}`);
     let s = await waitSolved(page, 0, 240_000);
     r.first_solved_wall_ms = Date.now() - t0;
     r.first_solved_page_ms = s.first_solved_ms;
+    r.first_solved_page_ms_fetched.push(s.first_solved_ms);
     r.first_solve_ms = s.solve_ms;
+    r.bones_when_seen_solved = s.bones;
     check(`${mode.name}: first solved frame`, s.solved >= 1 && s.frames > 0,
-      `${s.frames} frames, solve ${s.solve_ms?.toFixed(0)} ms, shown at ${s.first_solved_ms?.toFixed(0)} ms after navigation`);
+      `${s.frames} frames, solve ${s.solve_ms?.toFixed(0)} ms, shown at ${s.first_solved_ms?.toFixed(0)} ms after navigation` +
+        ` (${r.first_solved_page_ms_blocked[0]?.toFixed(0)} ms with bones.slbm blocked)`);
     check(`${mode.name}: backend is ${mode.backend}`, s.backend === mode.backend, `got ${s.backend}`);
     check(`${mode.name}: no error shown`, s.error === null, `${s.error}`);
+    const firstSolved = s.solved;
+    await page.waitForFunction(() => {
+      if (window.shoulderlab_state?.bones !== "anatomical") return false;
+      window.__anatomical_at = performance.now();
+      return true;
+    }, null, { timeout: 30_000, polling: "raf" });
+    r.anatomical_page_ms = await page.evaluate(() => window.__anatomical_at);
+    s = await state(page);
+    const answer = bonesAnswers[0];
+    const body = answer ? await answer.body().catch(() => null) : null;
+    check(`${mode.name}: bones.slbm is fetched beside the module`,
+      bonesAnswers.length === 1 && answer.url() === bonesUrl && answer.status() === 200 && body?.length === bonesBytes,
+      `${bonesAnswers.length} answer(s): ${answer?.url()} ${answer?.status()}, ${body?.length} bytes`);
+    check(`${mode.name}: the view switches to the anatomical bones without a new solve`,
+      s.bones === "anatomical" && s.solved === firstSolved && !s.solving && s.error === null,
+      `${r.bones_when_seen_solved} when the first solve was seen, anatomical at ${r.anatomical_page_ms?.toFixed(0)} ms; ${s.solved} solve(s) shown`);
     await frames(page, 4);
     s = await state(page);
     const shot1 = await page.screenshot({ path: join(outDir, `${mode.name}-theta1.png`) });
@@ -291,7 +414,9 @@ for (const mode of modes) {
     r.pixels = { view, plots: { colours: plots.colours }, whole: { colours: whole.colours } };
     check(`${mode.name}: the page is not blank`, whole.colours > 200, `${whole.colours} colours`);
     check(`${mode.name}: the 3D view shows bone colours`, view.bone > 500, `${view.bone} px`);
-    check(`${mode.name}: the 3D view shows viridis muscle colours`, view.viridis > 100 && view.viridisBins.length >= 1,
+    // The anatomical bones (ribs, skull) hide more of the muscles than the procedural ones
+    // (91 viridis px here, 438 with the procedural bones).
+    check(`${mode.name}: the 3D view shows viridis muscle colours`, view.viridis > 50 && view.viridisBins.length >= 1,
       `${view.viridis} px, bins ${view.viridisBins}`);
     // The classifier itself: the empty corner of the view (background only) has neither.
     const corner = analyse(img, [vp[0] + 5, vp[1] + 5, vp[0] + 150, vp[1] + 250]);
@@ -415,6 +540,22 @@ for (const mode of modes) {
         exportedView.bone > 1000 && exportedView.viridis > 100,
       `${exported.width}×${exported.height}, ${exportedView.bone} bone px, ${exportedView.viridis} viridis px`);
 
+    // 7. View ▸ Anatomical bones off and on again (menu positions as for the File menu).
+    // (A click in the menu closes it: it is opened for each.)
+    const toggleAnatomical = async (shot) => {
+      await clickAt(page, 56, 12); // View
+      await page.waitForTimeout(300);
+      await frames(page, 3);
+      if (shot) await page.screenshot({ path: join(outDir, `${mode.name}-view-menu.png`) });
+      await clickAt(page, VIEW_ANATOMICAL[0], VIEW_ANATOMICAL[1]);
+      await frames(page, 3);
+      return (await state(page)).bones;
+    };
+    const off = await toggleAnatomical(true);
+    const on = await toggleAnatomical(false);
+    check(`${mode.name}: View ▸ Anatomical bones turns them off and on`, off === "procedural" && on === "anatomical",
+      `off: ${off}, on: ${on}`);
+
     check(`${mode.name}: the page is alive`, (await page.evaluate(() => 1 + 1)) === 2);
   } catch (e) {
     check(`${mode.name}: the run finished`, false, e.message.split("\n")[0]);
@@ -427,6 +568,26 @@ for (const mode of modes) {
     await context.close();
     rmSync(profile, { recursive: true, force: true });
   }
+
+  // 8. More first solved frames, fetched and blocked in turn.
+  for (let k = 0; k < TIMING_PAIRS; k++) {
+    for (const block of [false, true]) {
+      const what = `${mode.name}: timing load ${2 * k + (block ? 2 : 1)} (bones.slbm ${block ? "blocked" : "fetched"})`;
+      const p = await openPage(mode, { block });
+      try {
+        const s = await waitSolved(p.page, 0, 240_000);
+        (block ? r.first_solved_page_ms_blocked : r.first_solved_page_ms_fetched).push(s.first_solved_ms);
+        check(`${what}: first solved frame`, s.solved >= 1 && s.frames === 175 && s.error === null,
+          `shown at ${s.first_solved_ms?.toFixed(0)} ms after navigation`);
+      } catch (e) {
+        check(`${what}: finished`, false, e.message.split("\n")[0]);
+      } finally {
+        await p.close(what);
+      }
+    }
+  }
+  r.first_solved_page_ms_fetched_median = median(r.first_solved_page_ms_fetched);
+  r.first_solved_page_ms_blocked_median = median(r.first_solved_page_ms_blocked);
 }
 
 // ---- touch at 1024×768 (Chromium's touch emulation, WebGL2): one finger orbits, a pinch
@@ -447,6 +608,13 @@ if (!only || only.includes("touch")) {
     const vp = s.viewport;
     check("touch: the 3D view has a place at 1024×768", Array.isArray(vp) && vp[2] - vp[0] > 200 && vp[3] - vp[1] > 200,
       JSON.stringify(vp));
+    // The bones at the fitted view, once the anatomical ones are shown (zoomed in as far as the
+    // pinch below, their lit colour is too far from ivory for the classifier).
+    await page.waitForFunction(() => window.shoulderlab_state?.bones === "anatomical", null, { timeout: 30_000 });
+    await frames(page, 3);
+    const fitted = analyse(decodePng(await page.screenshot({ path: join(outDir, "touch-1024x768-fitted.png") })), vp);
+    check("touch: at 1024×768 the view shows the bones and muscles", fitted.bone > 300 && fitted.viridis > 50,
+      `${fitted.bone} bone px, ${fitted.viridis} viridis px`);
     const cdp = await context.newCDPSession(page);
     const cx = (vp[0] + vp[2]) / 2;
     const cy = (vp[1] + vp[3]) / 2;
@@ -480,8 +648,8 @@ if (!only || only.includes("touch")) {
     s = await state(page);
     const view = analyse(shot, s.viewport);
     const plots = analyse(shot, [s.viewport[2] + 10, s.viewport[1], shot.width, s.viewport[3]]);
-    check("touch: at 1024×768 the view shows the bones and muscles and the plots are drawn",
-      view.bone > 300 && view.viridis > 50 && plots.colours > 30,
+    check("touch: zoomed in at 1024×768 the view shows the muscles and the plots are drawn",
+      view.viridis > 50 && plots.colours > 30,
       `${view.bone} bone px, ${view.viridis} viridis px, plots ${plots.colours} colours`);
   } catch (e) {
     check("touch: the run finished", false, e.message.split("\n")[0]);
@@ -491,6 +659,13 @@ if (!only || only.includes("touch")) {
   }
 }
 
+for (const [name, r] of Object.entries(results.modes)) {
+  const ms = (xs) => xs.map((x) => x?.toFixed(0)).join(", ");
+  console.log(`${name}: first solved frame [ms after navigation], bone meshes fetched: median ` +
+    `${r.first_solved_page_ms_fetched_median?.toFixed(0)} (${ms(r.first_solved_page_ms_fetched)}); bones.slbm ` +
+    `blocked: median ${r.first_solved_page_ms_blocked_median?.toFixed(0)} (${ms(r.first_solved_page_ms_blocked)}); ` +
+    `anatomical bones shown at ${r.anatomical_page_ms?.toFixed(0)} ms in the first fetched load`);
+}
 writeFileSync(join(outDir, "results.json"), JSON.stringify(results, null, 2));
 console.log(JSON.stringify(results, null, 2));
 if (failures.length) console.log(`failed: ${failures.join("; ")}`);
