@@ -59,6 +59,9 @@ fn frames(c: &mut Criterion) {
             h.render().expect("render")
         })
     });
+    // The app's own work of an idle frame (layout, plots, the view reused), without egui's
+    // painting and the readback.
+    g.bench_function("idle_1280x720_ui_only", |b| b.iter(|| h.step()));
     let mut camera = h.state().last_camera().unwrap_or_default();
     g.bench_function("orbit_1280x720", |b| {
         b.iter(|| {
