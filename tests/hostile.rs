@@ -768,3 +768,49 @@ fn implausible_inputs_are_refused_unless_allowed() {
     assert!(allowed.status.success(), "{}", stderr(&allowed));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `--cutoff` (every command that reads motion): the low-pass cut-off the earlier message asked
+/// to lower is an option now; it changes the dynamic torques and not the static ones, `none`
+/// uses the landmarks as given, and a cut-off the sample rate cannot carry is refused naming
+/// the option.
+#[test]
+fn the_cutoff_is_an_option_and_a_bad_one_is_refused_naming_it() {
+    let dir = tmpdir("cutoff");
+    let trc = reach_trc(&dir);
+    let csv = |c: &str| -> String {
+        let out = dir.join(format!("t_{c}.csv"));
+        let o = bin()
+            .arg("torques")
+            .arg(&trc)
+            .args(["--cutoff", c, "--csv"])
+            .arg(&out)
+            .output()
+            .expect("runs");
+        assert!(o.status.success(), "--cutoff {c}: {}", stderr(&o));
+        std::fs::read_to_string(&out).expect("csv")
+    };
+    let (six, three, none) = (csv("6"), csv("3"), csv("none"));
+    assert_ne!(six, three, "a lower cut-off changes the dynamic torques");
+    assert_ne!(six, none);
+    for c in ["0", "-2", "abc", "nan"] {
+        let o = bin()
+            .arg("torques")
+            .arg(&trc)
+            .args(["--cutoff", c])
+            .output()
+            .expect("runs");
+        assert_eq!(o.status.code(), Some(2), "--cutoff {c}");
+        assert!(stderr(&o).contains("--cutoff"), "{}", stderr(&o));
+    }
+    // 20 Hz on a 25 Hz file: above half the sample rate; the message names the option.
+    let o = bin()
+        .arg("run")
+        .arg(&trc)
+        .args(["--cutoff", "20"])
+        .output()
+        .expect("runs");
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(e.contains("lower it with --cutoff"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -24,6 +24,16 @@ pub struct MotionArgs {
     /// Longest gap filled by linear interpolation [frames].
     #[arg(long, default_value_t = shoulderlab::motion::DEFAULT_MAX_GAP_FRAMES)]
     pub max_gap: usize,
+    /// Low-pass cut-off [Hz] of the zero-phase filter applied to the landmarks before they are
+    /// differentiated (docs/model.md §2.4), below half the sample rate; `none` for landmarks
+    /// that are already filtered.
+    #[arg(
+        long,
+        default_value_t = Cutoff(Some(shoulderlab::motion::filter::DEFAULT_CUTOFF_HZ)),
+        value_parser = parse_cutoff,
+        allow_negative_numbers = true
+    )]
+    pub cutoff: Cutoff,
     /// Exertion window START:END [s] for the per-trial torque summaries and effort (default:
     /// lift-off to return for a synthesized reach, the whole file for a motion file).
     #[arg(long)]
@@ -36,7 +46,34 @@ impl MotionArgs {
         MotionOptions {
             landmarks: self.landmarks.clone(),
             max_gap_frames: self.max_gap,
+            cutoff_hz: self.cutoff.0,
         }
+    }
+}
+
+/// `--cutoff`: a frequency [Hz] or `none`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Cutoff(pub Option<f64>);
+
+impl std::fmt::Display for Cutoff {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.0 {
+            Some(hz) => write!(f, "{hz}"),
+            None => f.write_str("none"),
+        }
+    }
+}
+
+fn parse_cutoff(s: &str) -> Result<Cutoff, String> {
+    if s.trim().eq_ignore_ascii_case("none") {
+        return Ok(Cutoff(None));
+    }
+    match s.trim().parse::<f64>() {
+        Ok(hz) if hz.is_finite() && hz > 0.0 => Ok(Cutoff(Some(hz))),
+        _ => Err(format!(
+            "`{s}` is not a cut-off: give a frequency in Hz above 0 (e.g. 6), or `none` for \
+             landmarks that are already filtered"
+        )),
     }
 }
 

@@ -380,7 +380,8 @@ pub enum FilterError {
     #[error(
         "the low-pass filter's cut-off {cutoff_hz} Hz must be positive and below half the \
          sample rate ({sample_rate_hz} Hz / 2): the motion is sampled too slowly for it; \
-         record or resample at more than twice the cut-off (library: \
+         lower it with --cutoff HZ (or --cutoff none for landmarks that are already \
+         filtered), or record at more than twice the cut-off (library: \
          `DynamicsOptions::cutoff_hz`)"
     )]
     InvalidCutoff {

@@ -317,7 +317,10 @@ impl Pipeline {
         let Some(m) = &self.motion else {
             return Ok(());
         };
-        let opts = DynamicsOptions::default();
+        let opts = DynamicsOptions {
+            cutoff_hz: self.trial.cutoff_hz,
+            ..DynamicsOptions::default()
+        };
         let subject = &self.trial.subject;
         let load_kg = match self.trial.load {
             Load::Kg(kg) => kg,

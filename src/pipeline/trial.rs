@@ -74,6 +74,9 @@ pub struct Trial {
     /// The exertion window the per-trial summaries run over ([`crate::analysis::exertion`]);
     /// `None`: lift-off to return for a synthesized reach, the whole file otherwise.
     pub window: Option<TimeWindow>,
+    /// Low-pass cut-off [Hz] for the landmarks before differentiation (docs/model.md §2.4;
+    /// `None`: the landmarks are used as given, already filtered).
+    pub cutoff_hz: Option<f64>,
 }
 
 impl Trial {
@@ -110,6 +113,7 @@ impl Trial {
             alpha_c: AlphaCForm::Decision,
             dynamic: false,
             window: None,
+            cutoff_hz: Some(crate::motion::filter::DEFAULT_CUTOFF_HZ),
         }
     }
 
@@ -128,6 +132,7 @@ impl Trial {
             alpha_c: AlphaCForm::Decision,
             dynamic: true,
             window: None,
+            cutoff_hz: Some(crate::motion::filter::DEFAULT_CUTOFF_HZ),
         }
     }
 }

@@ -50,6 +50,9 @@ pub struct MotionOptions {
     pub landmarks: Option<PathBuf>,
     /// Longest gap filled by linear interpolation [frames].
     pub max_gap_frames: usize,
+    /// Low-pass cut-off [Hz] for the landmarks before differentiation (docs/model.md §2.4);
+    /// `None`: use them as given (already filtered).
+    pub cutoff_hz: Option<f64>,
 }
 
 impl Default for MotionOptions {
@@ -57,6 +60,7 @@ impl Default for MotionOptions {
         Self {
             landmarks: None,
             max_gap_frames: DEFAULT_MAX_GAP_FRAMES,
+            cutoff_hz: Some(crate::motion::filter::DEFAULT_CUTOFF_HZ),
         }
     }
 }
@@ -289,6 +293,7 @@ impl Scenario {
             alpha_c: self.alpha_c,
             dynamic: self.dynamic && !posture,
             window: if posture { None } else { self.window },
+            cutoff_hz: self.motion_options.cutoff_hz,
         })
     }
 
@@ -340,6 +345,13 @@ impl Scenario {
                 push(&mut a, "--elevation", self.target.elevation_deg.to_string());
                 push(&mut a, "--distance", self.target.distance_pct.to_string());
             }
+        }
+        if self.motion_options.cutoff_hz != MotionOptions::default().cutoff_hz {
+            let c = self
+                .motion_options
+                .cutoff_hz
+                .map_or_else(|| "none".to_string(), |c| c.to_string());
+            push(&mut a, "--cutoff", c);
         }
         if let Some(w) = self.window {
             push(&mut a, "--window", w.to_string());
