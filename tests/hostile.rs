@@ -814,3 +814,24 @@ fn the_cutoff_is_an_option_and_a_bad_one_is_refused_naming_it() {
     assert!(e.contains("lower it with --cutoff"), "{e}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A TRC whose DataRate contradicts a uniformly sampled Time column: the message blames the
+/// header's rate (what is wrong), not the time column, and names both rates.
+#[test]
+fn a_data_rate_that_contradicts_the_times_is_blamed_on_the_header() {
+    let dir = tmpdir("datarate");
+    let trc = reach_trc(&dir);
+    let text = std::fs::read_to_string(&trc).expect("trc");
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    lines[2] = lines[2].replacen("25\t25", "100\t100", 1);
+    let bad = dir.join("rate100.trc");
+    std::fs::write(&bad, lines.join("\n") + "\n").expect("write");
+    let o = bin().arg("torques").arg(&bad).output().expect("runs");
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(
+        e.contains("declared sample rate 100") && e.contains("25.000 Hz") && e.contains("DataRate"),
+        "{e}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

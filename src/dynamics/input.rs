@@ -119,6 +119,25 @@ pub(super) fn check_sampling(motion: &Motion) -> Result<f64, DynamicsError> {
         )));
     }
     let dt = 1.0 / fs;
+    // Times uniformly sampled at another rate: the declared rate (a TRC's DataRate, a C3D's
+    // frame rate) is what contradicts them, not the time column.
+    let span = motion.times_s[n - 1] - motion.times_s[0];
+    let mean = span / (n - 1) as f64;
+    let uniform = mean.is_finite()
+        && mean > 0.0
+        && motion
+            .times_s
+            .windows(2)
+            .all(|w| ((w[1] - w[0]) - mean).abs() <= 1e-3 * mean);
+    if uniform && (mean - dt).abs() > 1e-3 * dt {
+        return Err(invalid(format!(
+            "the declared sample rate {} Hz contradicts the times, which step uniformly by {} s \
+             ({} Hz): fix the rate in the file's header (a TRC's DataRate) or the time column",
+            crate::math::eng(fs),
+            crate::math::eng(mean),
+            crate::math::eng(1.0 / mean)
+        )));
+    }
     for i in 1..n {
         let step = motion.times_s[i] - motion.times_s[i - 1];
         // Derivatives use Δt = 1/f_s; times rounded in a file may differ slightly.
