@@ -184,8 +184,14 @@ fn an_infeasible_setting_shows_its_warning() {
     let e = &app.current.as_ref().expect("solved").evaluation;
     assert!(e.summary.infeasible_frames > 0);
     let msg = app.error.as_deref().expect("warning");
-    assert!(msg.contains("could not be solved"), "{msg}");
-    assert!(h.query_all_by_label_contains("could not be solved").count() > 0);
+    // Which frames, the rows that cannot be met, and what to change in the app's words (the
+    // load of 60 kg named, no command-line option).
+    assert!(msg.contains("frames not solved (frames"), "{msg}");
+    assert!(msg.contains("rows that cannot be met"), "{msg}");
+    assert!(msg.contains("hand load of 60 kg"), "{msg}");
+    assert!(msg.contains("lower the load"), "{msg}");
+    assert!(!msg.contains("--"), "{msg}");
+    assert!(h.query_all_by_label_contains("frames not solved").count() > 0);
 }
 
 #[test]

@@ -74,14 +74,27 @@ impl ShoulderApp {
                              cone{rows}). Lower the load or raise θ."
                             )
                         });
-                self.error = posture_unsolved.or_else(|| (bad > 0 && solved.hold.is_none()).then(|| {
-                    format!(
-                        "{bad} of {} frames could not be solved with these settings (infeasible: the \
-                         muscles cannot balance the load within the stability cone); they are marked \
-                         red on the timeline. Lower the load or raise θ.",
-                        e.frames.len()
-                    )
-                }));
+                self.error = posture_unsolved.or_else(|| {
+                    (bad > 0 && solved.hold.is_none()).then(|| {
+                        // Which frames, the rows that cannot be met and what to change, as
+                        // `run` prints them, naming the app's controls.
+                        let report = solved.scenario.trial().ok().and_then(|t| {
+                            crate::scenario::explain_unsolved_in(
+                                &t,
+                                e,
+                                crate::scenario::Surface::App,
+                            )
+                        });
+                        match report {
+                            Some(r) => format!("{r} They are marked red on the timeline."),
+                            None => format!(
+                                "{bad} of {} frames could not be solved with these settings; \
+                                 they are marked red on the timeline. Lower the load or raise θ.",
+                                e.frames.len()
+                            ),
+                        }
+                    })
+                });
                 self.status = if solved.scenario.is_posture() {
                     if self.error.is_some() {
                         "the posture is not solved".to_string()

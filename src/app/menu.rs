@@ -47,17 +47,6 @@ impl ShoulderApp {
                 }
                 ui.separator();
                 ui.checkbox(&mut self.settings.wraps, "Wrapping surfaces");
-                ui.checkbox(&mut self.settings.room, "Seat, workbench and floor");
-                ui.checkbox(&mut self.settings.labels, "Muscle labels");
-                ui.checkbox(&mut self.settings.attachments, "Origins and insertions")
-                    .on_hover_text(
-                        "Dots: dark red where each muscle element starts, dark blue where it ends",
-                    );
-                ui.checkbox(&mut self.settings.moment_arms, "Moment arm about GH")
-                    .on_hover_text(
-                        "For the selected or hovered muscle: the moment arm vector from GH and its \
-                         x, y, z in the thorax frame (1 cm drawn as 4 cm)",
-                    );
                 let mut anatomical = self.settings.bones == BoneStyle::Anatomical;
                 if ui
                     .checkbox(&mut anatomical, "Anatomical bones (DAS4 meshes)")
@@ -70,6 +59,17 @@ impl ShoulderApp {
                         BoneStyle::Procedural
                     };
                 }
+                ui.checkbox(&mut self.settings.room, "Seat, workbench and floor");
+                ui.checkbox(&mut self.settings.labels, "Muscle labels");
+                ui.checkbox(&mut self.settings.attachments, "Origins and insertions")
+                    .on_hover_text(
+                        "Dots: dark red where each muscle element starts, dark blue where it ends",
+                    );
+                ui.checkbox(&mut self.settings.moment_arms, "Moment arm about GH")
+                    .on_hover_text(
+                        "For the selected or hovered muscle: the moment arm vector from GH and its \
+                         x, y, z in the thorax frame (1 cm drawn as 4 cm)",
+                    );
                 ui.separator();
                 for c in ColourSource::ALL {
                     if ui

@@ -40,7 +40,7 @@ use crate::pipeline::{MotionSource, Pipeline, PipelineError, Trial};
 use crate::solve::{SolveOptions, SolverKind};
 pub use posture::{AngleError, Mode, PostureAngles, DEFAULT_POSTURE};
 pub use ranges::*;
-pub use unsolved::{explain_unsolved, UnsolvedReport};
+pub use unsolved::{explain_unsolved, explain_unsolved_in, Surface, UnsolvedReport};
 
 /// How a motion file is read (every command that reads motion shares these).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]

@@ -44,8 +44,27 @@ impl std::fmt::Display for UnsolvedReport {
     }
 }
 
-/// The report on `eval`'s unsolved frames; `None` when every frame is solved.
+/// Where the advice is read: it names the command line's options or the app's controls.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Surface {
+    /// `--load`, `--theta`, …
+    CommandLine,
+    /// The app's sliders and lists.
+    App,
+}
+
+/// The report on `eval`'s unsolved frames, its advice naming the command line's options;
+/// `None` when every frame is solved.
 pub fn explain_unsolved(trial: &Trial, eval: &Evaluation) -> Option<UnsolvedReport> {
+    explain_unsolved_in(trial, eval, Surface::CommandLine)
+}
+
+/// As [`explain_unsolved`], the advice naming the options or controls of `surface`.
+pub fn explain_unsolved_in(
+    trial: &Trial,
+    eval: &Evaluation,
+    surface: Surface,
+) -> Option<UnsolvedReport> {
     let unsolved: Vec<usize> = (0..eval.frames.len())
         .filter(|&i| !eval.frames[i].status.is_solved())
         .collect();
@@ -68,7 +87,7 @@ pub fn explain_unsolved(trial: &Trial, eval: &Evaluation) -> Option<UnsolvedRepo
         of: eval.frames.len(),
         which: ranges(&unsolved),
         rows,
-        advice: advice(trial, eval.summary.load_kg),
+        advice: advice(trial, eval.summary.load_kg, surface),
     })
 }
 
@@ -93,8 +112,13 @@ pub fn ranges(frames: &[usize]) -> String {
     out.join(", ")
 }
 
-/// What to change, from the scenario's settings that most likely cause it.
-fn advice(s: &Trial, load_kg: f64) -> String {
+/// What to change, from the scenario's settings that most likely cause it, naming the options
+/// or controls of `surface`.
+fn advice(s: &Trial, load_kg: f64, surface: Surface) -> String {
+    let name = |cli: &'static str, app: &'static str| match surface {
+        Surface::CommandLine => cli,
+        Surface::App => app,
+    };
     let mut causes: Vec<String> = Vec::new();
     let heavy = match s.load {
         Load::PercentOfStrength(p) => (p > LOAD_PCT_RANGE.max)
@@ -103,22 +127,27 @@ fn advice(s: &Trial, load_kg: f64) -> String {
     };
     if let Some(h) = heavy {
         causes.push(format!(
-            "{h} needs more than the muscles can give: lower --load (the study goes to {} % of strength)",
+            "{h} needs more than the muscles can give: lower {} (the study goes to {} % of \
+             strength)",
+            name("--load", "the load"),
             LOAD_PCT_RANGE.max
         ));
     }
     if !s.hand_force.is_zero() {
         causes.push(format!(
-            "the hand force of {} N (--hand-force {}) may need more than the muscles can give: \
-             lower it",
+            "the hand force of {} N ({}) may need more than the muscles can give: lower it",
             crate::math::eng(s.hand_force.magnitude_n()),
-            s.hand_force
+            match surface {
+                Surface::CommandLine => format!("--hand-force {}", s.hand_force),
+                Surface::App => "hand force".to_string(),
+            }
         ));
     }
     let disabled = s.params.disabled.iter().filter(|d| **d).count();
     if disabled > 0 {
         causes.push(format!(
-            "{disabled} of 38 elements are disabled (--disable): enable some"
+            "{disabled} of 38 elements are disabled ({}): enable some",
+            name("--disable", "the muscle list's check boxes")
         ));
     }
     let scale = s
@@ -129,22 +158,32 @@ fn advice(s: &Trial, load_kg: f64) -> String {
         .fold(f64::INFINITY, f64::min);
     if scale < 1.0 {
         causes.push(format!(
-            "the muscle bounds are scaled by {scale} (--bound-scale): raise it"
+            "the muscle bounds are scaled by {scale} ({}): raise it",
+            name(
+                "--bound-scale",
+                "the bound scale of the settings (--bound-scale on the command line)"
+            )
         ));
     }
     let theta = s.params.stability_multiplier;
     if theta < THETA_RANGE.min {
         causes.push(format!(
-            "ϑ = {theta} narrows the stability cone below the study's {}–{} (--theta): raise it",
-            THETA_RANGE.min, THETA_RANGE.max
+            "ϑ = {theta} narrows the stability cone below the study's {}–{} ({}): raise it",
+            THETA_RANGE.min,
+            THETA_RANGE.max,
+            name("--theta", "the stability multiplier θ")
         ));
     }
     if causes.is_empty() {
-        causes.push(
-            "these frames need more than the muscles can give within the stability cone: \
-             lower --load, or raise --bound-scale or --theta"
+        causes.push(match surface {
+            Surface::CommandLine => "these frames need more than the muscles can give within \
+                                     the stability cone: lower --load, or raise --bound-scale \
+                                     or --theta"
                 .to_string(),
-        );
+            Surface::App => "these frames need more than the muscles can give within the \
+                             stability cone: lower the load or raise the stability multiplier θ"
+                .to_string(),
+        });
     }
     let mut text = causes.join("; ");
     if let Some(first) = text.get(..1) {
@@ -169,7 +208,7 @@ mod tests {
             load: Load::PercentOfStrength(1000.0),
             ..Default::default()
         };
-        let a = advice(&s.trial().expect("trial"), 65.9);
+        let a = advice(&s.trial().expect("trial"), 65.9, Surface::CommandLine);
         assert!(
             a.contains("1000 % of strength") && a.contains("--load"),
             "{a}"
@@ -183,7 +222,7 @@ mod tests {
             hand_force: crate::dynamics::HandForce::new(0.0, 0.0, -400.0),
             ..Default::default()
         };
-        let a = advice(&s.trial().expect("trial"), 2.0);
+        let a = advice(&s.trial().expect("trial"), 2.0, Surface::CommandLine);
         assert!(
             a.contains("hand force of 400") && a.contains("--hand-force 0,0,-400"),
             "{a}"
