@@ -249,6 +249,15 @@ mod gpu_layout {
         }
     }
 
+    /// The module's vertex entry point `vs_main`.
+    fn vertex_stage(module: &naga::Module) -> &naga::EntryPoint {
+        module
+            .entry_points
+            .iter()
+            .find(|e| e.name == "vs_main")
+            .expect("vs_main")
+    }
+
     fn check_vertex(
         pipeline: &str,
         name: &str,
@@ -260,11 +269,7 @@ mod gpu_layout {
         let module = parse(pipeline);
         let ty = find_struct(&module, name);
         // It is what the vertex stage reads.
-        let vs = module
-            .entry_points
-            .iter()
-            .find(|e| e.name == "vs_main")
-            .expect("vs_main");
+        let vs = vertex_stage(&module);
         assert!(
             vs.function.arguments.iter().any(|a| a.ty == ty),
             "{pipeline}: vs_main does not take `{name}`"
@@ -347,11 +352,7 @@ mod gpu_layout {
         assert_eq!(names, ["mesh", "translucent", "line", "background"]);
         // The background has no vertex buffer: its vertex stage reads only the vertex index.
         let module = parse("background");
-        let vs = module
-            .entry_points
-            .iter()
-            .find(|e| e.name == "vs_main")
-            .expect("vs_main");
+        let vs = vertex_stage(&module);
         assert!(
             vs.function
                 .arguments
