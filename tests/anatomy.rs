@@ -274,7 +274,8 @@ fn the_meshes_scale_with_the_subject_as_the_landmarks_do() {
             }
         }
     }
-    assert_eq!(ms.context().len(), 2);
+    // The skull, the jaw and the left half of the thorax (D57).
+    assert_eq!(ms.context().len(), 3);
 }
 
 /// Re-derives the meshes from `../shared/reference` (feature `derive`) and compares them with

@@ -2,7 +2,7 @@
 //! moment arm about GH as arrows (the vector and its three components), drawn through the bones.
 //!
 //! In: the scaled [`Model`], the frame's [`GeometryFrame`] and the [`SceneOptions`]. Out: items
-//! appended to the [`ItemList`], and a label for the moment arm.
+//! appended to the scene's item list, and a label for the moment arm.
 //!
 //! The moment arm is the geometry's (docs/model.md §4.5.7): the moment about GH on the arm per
 //! newton of tension, `r = Σ (p − GH) × u` over the path's pulls, a vector [m] whose direction
