@@ -15,21 +15,14 @@ use glam::Vec3 as V3;
 
 use super::items::ItemList;
 use super::mesh;
-use super::types::{mat4, v, ItemKind, Label, SceneOptions, ATTACH_INSERTION, ATTACH_ORIGIN};
+use super::types::{
+    mat4, v, ItemKind, Label, SceneOptions, ATTACH_INSERTION, ATTACH_ORIGIN, MOMENT_ARM_COLOURS,
+};
 use crate::model::asset::Bone;
 use crate::model::geometry::{GeometryFrame, Model};
 
 /// Arrow length per metre of moment arm (1 cm ↦ 4 cm).
 pub const MOMENT_ARM_ARROW_SCALE: f32 = 4.0;
-
-/// The colours of the moment arm's x, y and z components (as the plots' x, y, z) and of the
-/// vector itself.
-pub(super) const MOMENT_ARM_COLOURS: [[f32; 4]; 4] = [
-    [0.84, 0.19, 0.16, 1.0],
-    [0.20, 0.63, 0.17, 1.0],
-    [0.16, 0.36, 0.80, 1.0],
-    [0.10, 0.10, 0.12, 1.0],
-];
 
 /// Origin and insertion of every element: the first and the last point of its path.
 pub(super) fn attachments(m: &Model, geo: &GeometryFrame, out: &mut ItemList) {

@@ -11,7 +11,6 @@ use std::sync::Arc;
 
 use glam::{Mat4, Vec3 as V3};
 
-use super::aids::MOMENT_ARM_COLOURS;
 use super::colormap::{ColourRange, ColourSource, Rgba};
 use super::mesh::{self, Mesh};
 use super::muscle_tube::{muscle_radius, muscle_tube};
@@ -19,7 +18,7 @@ use super::trial::muscle_value;
 use super::types::{
     mat4, v, Flags, Item, ItemId, ItemKind, Label, Legend, SceneOptions, SceneSource, Shape,
     ATTACH_INSERTION, ATTACH_ORIGIN, BONE, CONE, CONTACT, CONTEXT_BONE, HAND_FORCE, HIGHLIGHT,
-    JOINT, LOAD, TARGET, UNSOLVED, WRAP,
+    JOINT, LOAD, MOMENT_ARM_COLOURS, TARGET, UNSOLVED, WRAP,
 };
 use crate::equilibrium::glenoid_frame;
 use crate::model::asset::{Bone, WrapKind};

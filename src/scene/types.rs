@@ -237,6 +237,14 @@ pub(super) const TARGET: Rgba = [0.85, 0.13, 0.13, 0.6];
 pub(super) const FLOOR: Rgba = [0.78, 0.79, 0.82, 1.0];
 /// The seat: a dark neutral grey, apart from the bones' ivory.
 pub(super) const SEAT: Rgba = [0.42, 0.44, 0.48, 1.0];
+/// The colours of a moment arm's x, y and z components (as the plots' x, y, z) and of the
+/// vector itself ([`super::aids`]).
+pub(super) const MOMENT_ARM_COLOURS: [[f32; 4]; 4] = [
+    [0.84, 0.19, 0.16, 1.0],
+    [0.20, 0.63, 0.17, 1.0],
+    [0.16, 0.36, 0.80, 1.0],
+    [0.10, 0.10, 0.12, 1.0],
+];
 /// A muscle's origin dot: dark red.
 pub(super) const ATTACH_ORIGIN: Rgba = [0.62, 0.10, 0.12, 1.0];
 /// A muscle's insertion dot: dark blue.
