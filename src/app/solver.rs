@@ -364,14 +364,15 @@ impl Solver {
     /// they did), built once per model: the solver's cache adopts them with the next job.
     pub fn anatomical_for(&mut self, m: &Arc<Model>) -> Option<Arc<BoneMeshes>> {
         let bones = self.bone_meshes.as_mut()?;
-        let meshes = bones.meshes_for(m);
-        if !bones.built.iter().any(|(b, _)| Arc::ptr_eq(b, m)) {
-            // The models of the results the app keeps (shown, ghost, pinned) at most.
-            if bones.built.len() >= 3 {
-                bones.built.remove(0);
-            }
-            bones.built.push((m.clone(), meshes.clone()));
+        if let Some((_, meshes)) = bones.built.iter().find(|(b, _)| Arc::ptr_eq(b, m)) {
+            return Some(meshes.clone());
         }
+        let meshes = Arc::new(BoneMeshes::anatomical(m, &bones.asset));
+        // The models of the results the app keeps (shown, ghost, pinned) at most.
+        if bones.built.len() >= 3 {
+            bones.built.remove(0);
+        }
+        bones.built.push((m.clone(), meshes.clone()));
         Some(meshes)
     }
 

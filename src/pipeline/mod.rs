@@ -352,13 +352,19 @@ impl Pipeline {
         Ok(&self.ensure_motion()?.report)
     }
 
-    fn ensure_solved(&mut self) -> Result<(), PipelineError> {
+    /// The stages a frame's system is made from: the geometry (cached when it is kept) or only
+    /// the motion, and the dynamics.
+    fn ensure_system_stages(&mut self) -> Result<(), PipelineError> {
         if self.keep_geometry {
             self.ensure_geometry()?;
         } else {
             self.ensure_motion()?;
         }
-        self.ensure_dynamics()?;
+        self.ensure_dynamics()
+    }
+
+    fn ensure_solved(&mut self) -> Result<(), PipelineError> {
+        self.ensure_system_stages()?;
         if let Some(frames) = &self.solved {
             self.progress.start(frames.len(), frames.len());
             return Ok(());
@@ -391,14 +397,8 @@ impl Pipeline {
             let mut out = Vec::with_capacity(frames.len());
             for i in frames {
                 progress.check()?;
-                let made;
-                let system = match cached.and_then(|c| c.get(i)) {
-                    Some(g) => g,
-                    None => {
-                        made = geometry_system(model, &model.frame(&postures[i]));
-                        &made
-                    }
-                };
+                let system = frame_system(model, cached.and_then(|c| c.get(i)), &postures[i]);
+                let system = system.as_ref();
                 let ext = external_loads(&loads[i]);
                 assemble_from(model, system, &ext, params, &mut problem);
                 let s = solver.solve_selected(&problem, opts).map_err(|source| {
@@ -433,12 +433,7 @@ impl Pipeline {
 
     /// The assembled system of frame `i` (0-based) for inspection (`run --dump-system`).
     pub fn system(&mut self, i: usize) -> Result<Option<ForceProblem>, PipelineError> {
-        if self.keep_geometry {
-            self.ensure_geometry()?;
-        } else {
-            self.ensure_motion()?;
-        }
-        self.ensure_dynamics()?;
+        self.ensure_system_stages()?;
         let (Some(m), Some((id, _))) = (&self.motion, &self.dynamics) else {
             return Ok(None);
         };
@@ -450,14 +445,9 @@ impl Pipeline {
         let (Some(posture), Some(l)) = (m.postures.get(i), loads.get(i)) else {
             return Ok(None);
         };
-        let made;
-        let g = match self.geometry.as_ref().and_then(|g| g.systems.get(i)) {
-            Some(g) => g,
-            None => {
-                made = geometry_system(&self.model, &self.model.frame(posture));
-                &made
-            }
-        };
+        let cached = self.geometry.as_ref().and_then(|g| g.systems.get(i));
+        let system = frame_system(&self.model, cached, posture);
+        let g = system.as_ref();
         let mut problem = empty_problem();
         assemble_from(
             &self.model,
@@ -570,5 +560,18 @@ impl Pipeline {
             Some(N_UNKNOWNS).filter(|_| !frames.is_empty())
         );
         Ok((summary, fmax_n))
+    }
+}
+
+/// A frame's geometric system: the cached one, or made from its posture (when the pipeline keeps
+/// no geometry, [`Pipeline::keep_geometry`]).
+fn frame_system<'a>(
+    model: &Model,
+    cached: Option<&'a GeometrySystem>,
+    posture: &Posture,
+) -> std::borrow::Cow<'a, GeometrySystem> {
+    match cached {
+        Some(g) => std::borrow::Cow::Borrowed(g),
+        None => std::borrow::Cow::Owned(geometry_system(model, &model.frame(posture))),
     }
 }
