@@ -32,39 +32,9 @@ fn part<'a>(a: &'a BoneMeshAsset, name: &str) -> &'a BonePart {
         .unwrap_or_else(|| panic!("no part {name}"))
 }
 
-/// Distance from `p` to triangle `abc` (Ericson, Real-Time Collision Detection §5.1.5).
+/// Distance from `p` to triangle `abc`.
 fn point_triangle(p: &Vec3, a: &Vec3, b: &Vec3, c: &Vec3) -> f64 {
-    let (ab, ac, ap) = (b - a, c - a, p - a);
-    let (d1, d2) = (ab.dot(&ap), ac.dot(&ap));
-    if d1 <= 0.0 && d2 <= 0.0 {
-        return ap.norm();
-    }
-    let bp = p - b;
-    let (d3, d4) = (ab.dot(&bp), ac.dot(&bp));
-    if d3 >= 0.0 && d4 <= d3 {
-        return bp.norm();
-    }
-    let vc = d1 * d4 - d3 * d2;
-    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
-        return (p - (a + ab * (d1 / (d1 - d3)))).norm();
-    }
-    let cp = p - c;
-    let (d5, d6) = (ab.dot(&cp), ac.dot(&cp));
-    if d6 >= 0.0 && d5 <= d6 {
-        return cp.norm();
-    }
-    let vb = d5 * d2 - d1 * d6;
-    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
-        return (p - (a + ac * (d2 / (d2 - d6)))).norm();
-    }
-    let va = d3 * d6 - d5 * d4;
-    if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
-        let w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-        return (p - (b + (c - b) * w)).norm();
-    }
-    let denom = 1.0 / (va + vb + vc);
-    let (v, w) = (vb * denom, vc * denom);
-    (p - (a + ab * v + ac * w)).norm()
+    (p - shoulderlab::math::closest_point_on_triangle(p, a, b, c)).norm()
 }
 
 /// Whether `p` is inside the closed mesh (parity of the crossings of a ray; Möller–Trumbore).
@@ -216,11 +186,7 @@ fn scapular_and_clavicular_landmarks_lie_on_the_bones() {
         let p = m.landmark(bone, name).expect(name);
         let d = distance_to_surface(part(&a, mesh), &p);
         eprintln!("{name}: {:.1} mm from the {mesh}", d * 1e3);
-        // AA is the DAS4 marker moved to the largest z of the vertices within 8 mm
-        // (assets/model/README.md step 3): over the corner of the acromial angle that leaves it
-        // 5.1 mm off the bone, hence its 6 mm limit.
-        let limit = if name == "AA" { 0.006 } else { 0.005 };
-        if d >= limit {
+        if d >= 0.005 {
             off.push(format!("{name} {:.1} mm off the {mesh}", d * 1e3));
         }
     }

@@ -236,14 +236,26 @@ impl Skeleton {
     }
 }
 
+/// The point of the mesh's surface nearest `p`.
+fn nearest_on_surface(mesh: &crate::model::vtp::Mesh, p: &Vec3) -> Option<Vec3> {
+    mesh.triangles
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|i| mesh.vertices[i as usize]);
+            crate::math::closest_point_on_triangle(p, &a, &b, &c)
+        })
+        .min_by(|q, r| (q - p).norm().total_cmp(&(r - p).norm()))
+}
+
 /// The scapula's landmarks: AA, TS, AI corrected onto the posterior bone surface (SOURCE.md
 /// defect 2), the superior angle, the coracoid tip, GH and the glenoid centre.
 fn scapula_points(look: &Lookup<'_>, meshes: &Meshes) -> Result<ScapulaPoints, DeriveError> {
     let scap_mesh = &meshes.scapula;
     let mesh_path = &look.paths.scapula_mesh;
     let on_posterior_surface = |p: &Vec3| -> Result<Vec3, DeriveError> {
-        // Most posterior (largest DAS z) mesh vertex within 8 mm of the marker in the DAS xy
-        // plane.
+        // The markers' DAS z is meaningless (all three at +0.0313): the most posterior (largest
+        // DAS z) mesh vertex within 8 mm of the marker in the DAS xy plane gives the depth of
+        // the posterior surface there.
         let z = scap_mesh
             .vertices
             .iter()
@@ -259,7 +271,15 @@ fn scapula_points(look: &Lookup<'_>, meshes: &Meshes) -> Result<ScapulaPoints, D
             ))
         }
     };
-    let aa = on_posterior_surface(&look.m("AA")?)?;
+    // AA: the marker's x, y lie 5 mm below the acromial angle's edge, so the lifted point
+    // floats above the corner; it is moved to the nearest point of the bone's surface. AA only
+    // places drawings (the procedural acromion, the pose figure). TS and AI lie within 1.3 mm
+    // of the surface as lifted and are kept there: AI defines the scapula frame (+x) and is the
+    // inferior scapulothoracic contact, and moving it by that millimetre turns the frame by
+    // 0.35°, which changes every result (assets/model/README.md step 3).
+    let lifted_aa = on_posterior_surface(&look.m("AA")?)?;
+    let aa = nearest_on_surface(scap_mesh, &lifted_aa)
+        .ok_or_else(|| err(mesh_path, "the scapula mesh has no triangles"))?;
     let ts = on_posterior_surface(&look.m("TS")?)?;
     let ai = on_posterior_surface(&look.m("AI")?)?;
     // Superior angle: not in DAS4; read off the mesh as the highest vertex of the medial half.

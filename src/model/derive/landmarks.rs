@@ -84,12 +84,16 @@ fn scapula(body: &Skeleton) -> BoneDef {
     }
     let mut scap_n = BTreeMap::new();
     scap_n.insert("ACJ".into(), "das3 AC centre (SOURCE.md defect 1)".into());
-    for k in ["AA", "TS", "AI"] {
+    for k in ["TS", "AI"] {
         scap_n.insert(
             k.into(),
             "DAS4 marker moved onto the posterior bone surface: largest z of rscapula.vtp vertices within 8 mm (defect 2)".into(),
         );
     }
+    scap_n.insert(
+        "AA".into(),
+        "DAS4 marker moved onto the posterior bone surface: largest z of rscapula.vtp vertices within 8 mm, then to the nearest point of the surface (defect 2)".into(),
+    );
     scap_n.insert(
         "SA".into(),
         "read off rscapula.vtp: highest vertex of the medial half".into(),
