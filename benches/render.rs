@@ -29,6 +29,7 @@ fn bench(c: &mut Criterion) {
         evaluation: &e,
         bones: &bones,
         stability_multiplier: 1.0,
+        first_frame: 0,
     };
     let mut gpu = match Offscreen::new() {
         Ok(g) => g,

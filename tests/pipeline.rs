@@ -480,3 +480,72 @@ fn a_lean_evaluation_equals_the_full_one_without_its_geometry() {
     let c = lean.evaluate().expect("again");
     assert_eq!(format!("{:?}", c.summary), format!("{:?}", b.summary));
 }
+
+#[test]
+fn a_window_evaluated_alone_equals_the_same_frames_of_the_whole_trial() {
+    let trial = || {
+        Trial::reach(
+            Subject::preset("male-mean").expect("preset"),
+            forward(),
+            Load::PercentOfStrength(50.0),
+        )
+    };
+    let mut whole = Pipeline::new(trial()).expect("pipeline");
+    let all = whole.evaluate().expect("evaluate");
+    let chunk = whole.warm_start_chunk;
+    // Frame 90 (the hold) and a window across a chunk boundary, on a fresh pipeline each.
+    for frames in [90..91, 30..50, 170..500] {
+        let mut p = Pipeline::new(trial()).expect("pipeline");
+        let w = p.evaluate_frames(frames.clone()).expect("window");
+        let e = &w.evaluation;
+        let n = e.times_s.len();
+        assert_eq!(w.trial_frames, 175);
+        assert_eq!(w.first % chunk, 0, "{frames:?}: starts a warm-start chunk");
+        assert!(w.first <= frames.start.min(174), "{frames:?}");
+        assert!(w.first + n >= frames.end.min(175), "{frames:?}");
+        assert!(n < 175, "{frames:?}: not the whole trial ({n} frames)");
+        let r = w.first..w.first + n;
+        assert_eq!(e.times_s, all.times_s[r.clone()]);
+        assert_eq!(e.postures, all.postures[r.clone()]);
+        assert_eq!(
+            e.phases.as_deref(),
+            all.phases.as_ref().map(|p| &p[r.clone()])
+        );
+        assert_eq!(
+            format!("{:?}", e.geometry),
+            format!("{:?}", &all.geometry[r.clone()])
+        );
+        assert_eq!(
+            e.dynamics.dynamic_loads,
+            all.dynamics.dynamic_loads[r.clone()]
+        );
+        assert_eq!(
+            e.dynamics.upper_arm.omega,
+            all.dynamics.upper_arm.omega[r.clone()]
+        );
+        assert_eq!(e.frames.len(), n);
+        for (k, (x, y)) in e.frames.iter().zip(&all.frames[r.clone()]).enumerate() {
+            assert_eq!(x.status, y.status, "frame {}", w.first + k);
+            assert_eq!(
+                x.x.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                y.x.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                "frame {}",
+                w.first + k
+            );
+        }
+        assert_eq!(e.summary.window_frames, n, "the summary covers the window");
+    }
+    // With the whole trial solved and kept, the window is cut from it: the same.
+    let w = whole.evaluate_frames(90..91).expect("window");
+    assert_eq!(w.evaluation.frames.len(), chunk);
+    assert_eq!(
+        format!("{:?}", w.evaluation.geometry),
+        format!("{:?}", &all.geometry[w.first..w.first + chunk])
+    );
+    // The bone poses of every frame are those of the whole evaluation's geometry.
+    let poses = whole.bone_poses().expect("poses");
+    assert_eq!(poses.len(), 175);
+    for (p, g) in poses.iter().zip(&all.geometry) {
+        assert_eq!(p, &g.poses);
+    }
+}

@@ -273,6 +273,7 @@ impl ShoulderApp {
             evaluation: &s.evaluation,
             bones: self.shown_bones()?,
             stability_multiplier: s.scenario.theta,
+            first_frame: 0,
         };
         let options = SceneOptions {
             colour_by: self.settings.colour_by,

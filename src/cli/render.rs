@@ -1,5 +1,11 @@
 //! `shoulderlab render`: offscreen pictures of a trial — one image at a time, a frame-exact
 //! image sequence (one image per sample), or a video through ffmpeg.
+//!
+//! One image coloured by nMFP (the default) solves only the warm-start chunk of frames that
+//! holds it (the motion and the inverse dynamics run over the whole trial, and the camera is
+//! fitted to the whole trial's bone poses), so that a frame of a long motion file does not
+//! solve the rest; its exit status says whether that frame was solved. Other colours span the
+//! trial's extremes and a sequence draws every frame: they solve the whole trial.
 
 use std::path::{Path, PathBuf};
 
@@ -8,12 +14,14 @@ use clap::Args;
 
 use shoulderlab::envelope::Measure;
 use shoulderlab::model::asset::Bone;
+use shoulderlab::model::geometry::BonePoses;
 use shoulderlab::motion::reach::Phase;
-use shoulderlab::pipeline::Evaluation;
+use shoulderlab::pipeline::{Evaluation, Pipeline};
 use shoulderlab::render::Offscreen;
 use shoulderlab::scene::envelope::{add_envelope, EnvelopeView};
 use shoulderlab::scene::{
-    self, meshio, BoneMeshes, BoneStyle, Colormap, ColourSource, SceneOptions, SceneSource, View,
+    self, meshio, BoneMeshes, BoneStyle, Colormap, ColourSource, OrbitCamera, SceneOptions,
+    SceneSource, View,
 };
 
 use super::args::TrialArgs;
@@ -169,10 +177,9 @@ fn parse_size(s: &str) -> Result<(u32, u32)> {
 }
 
 /// The middle of the hold for a synthesized reach; the middle of the trial otherwise.
-pub fn default_time(eval: &Evaluation) -> f64 {
-    if let Some(phases) = &eval.phases {
-        let hold: Vec<f64> = eval
-            .times_s
+pub fn default_time(times_s: &[f64], phases: Option<&[Phase]>) -> f64 {
+    if let Some(phases) = phases {
+        let hold: Vec<f64> = times_s
             .iter()
             .zip(phases)
             .filter(|(_, p)| **p == Phase::Hold)
@@ -182,10 +189,60 @@ pub fn default_time(eval: &Evaluation) -> f64 {
             return 0.5 * (a + b);
         }
     }
-    match (eval.times_s.first(), eval.times_s.last()) {
+    match (times_s.first(), times_s.last()) {
         (Some(a), Some(b)) => 0.5 * (a + b),
         _ => 0.0,
     }
+}
+
+/// What `render` evaluated: the whole trial, or for one image coloured by nMFP only the frames
+/// around it ([`Pipeline::evaluate_frames`]: the warm-start chunk that holds it; the motion and
+/// the dynamics are the whole trial's), so that a frame of a long file does not solve the rest.
+struct Drawn {
+    evaluation: Evaluation,
+    /// The trial's frame (0-based) that is the evaluation's first.
+    first: usize,
+    /// The evaluation's frame to draw (one image).
+    frame: usize,
+    /// The bone poses of every frame of the trial when only a window was evaluated (the camera
+    /// is fitted to them); None when the evaluation is the whole trial.
+    trial_poses: Option<Vec<BonePoses>>,
+}
+
+/// Evaluate what `render` draws. Force, stress and length colours span the trial's own extremes
+/// ([`scene::default_range`]), so they (and `--frames all`) evaluate the whole trial.
+fn evaluate(
+    pipeline: &mut Pipeline,
+    time: Option<f64>,
+    all: bool,
+    colour_by: ColourSource,
+) -> Result<Drawn> {
+    if all || colour_by != ColourSource::NormalisedForce {
+        let evaluation = pipeline.evaluate()?;
+        let t =
+            time.unwrap_or_else(|| default_time(&evaluation.times_s, evaluation.phases.as_deref()));
+        let frame = scene::frame_at_time(&evaluation.times_s, t)?;
+        return Ok(Drawn {
+            evaluation,
+            first: 0,
+            frame,
+            trial_poses: None,
+        });
+    }
+    let times = pipeline.motion()?.times_s.clone();
+    let t = match time {
+        Some(t) => t,
+        None => default_time(&times, pipeline.phases()?),
+    };
+    let f = scene::frame_at_time(&times, t)?;
+    let w = pipeline.evaluate_frames(f..f + 1)?;
+    let trial_poses = Some(pipeline.bone_poses()?);
+    Ok(Drawn {
+        frame: f - w.first,
+        first: w.first,
+        evaluation: w.evaluation,
+        trial_poses,
+    })
 }
 
 fn bone_by_name(s: &str) -> Option<Bone> {
@@ -268,7 +325,8 @@ pub fn render(a: &RenderArgs) -> Result<super::Status> {
     let theta = scenario.theta;
     let mut pipeline = scenario.pipeline()?;
     super::args::check_rate(&mut pipeline, a.trial.allow_implausible)?;
-    let eval = pipeline.evaluate()?;
+    let drawn = evaluate(&mut pipeline, a.time, all, colour_by)?;
+    let eval = &drawn.evaluation;
     let model = pipeline.model();
     let (mut bones, mesh_error) = BoneMeshes::of_style(model, a.bones.into());
     if let Some(e) = mesh_error {
@@ -290,17 +348,26 @@ pub fn render(a: &RenderArgs) -> Result<super::Status> {
     }
     let src = SceneSource {
         model,
-        evaluation: &eval,
+        evaluation: eval,
         bones: &bones,
         stability_multiplier: theta,
+        first_frame: drawn.first,
     };
+    let aspect = width as f32 / height as f32;
+    // Only a window was evaluated: the camera is still fitted to the whole trial, as when it
+    // is all evaluated, so that the picture is the same.
+    let camera = drawn.trial_poses.as_ref().map(|poses| {
+        let points = scene::trial_points_of_poses(model, &bones, poses, eval.target_point);
+        OrbitCamera::fit_points(view, &points, aspect)
+    });
     let options = SceneOptions {
+        camera,
         colour_by,
         colormap,
         wrap_surfaces: a.wraps,
         labels: a.labels,
         view,
-        aspect: width as f32 / height as f32,
+        aspect,
         highlight,
         moment_arms: a.moment_arms,
         attachments: a.attachments,
@@ -315,8 +382,11 @@ pub fn render(a: &RenderArgs) -> Result<super::Status> {
     offscreen.annotate = !a.plain;
 
     if !all {
-        let t = a.time.unwrap_or_else(|| default_time(&eval));
-        let mut scene = scene::build_at_time(&src, t, &options)?;
+        let mut scene = scene::build(&src, drawn.frame, &options)?;
+        let drawn_solved = eval
+            .frames
+            .get(drawn.frame)
+            .is_some_and(|f| f.status.is_solved());
         if let Some((measure, grid)) = &envelope_view {
             let env = super::envelope::compute(&scenario, grid)?;
             let view = EnvelopeView {
@@ -347,7 +417,9 @@ pub fn render(a: &RenderArgs) -> Result<super::Status> {
             view.name(),
             offscreen.gpu.describe()
         )?;
-        return Ok(super::Status::unsolved(eval.summary.infeasible_frames));
+        // One image: its frame solved or not (the frames beside it in its warm-start chunk were
+        // solved with it but are not drawn).
+        return Ok(super::Status::unsolved(usize::from(!drawn_solved)));
     }
 
     let dir = match &a.out_dir {

@@ -137,7 +137,56 @@ pub struct InverseDynamics {
     pub static_summary: TorqueSummary,
 }
 
+impl SegmentMotion {
+    /// The motion of frames `r` only.
+    fn window(&self, r: &std::ops::Range<usize>) -> Self {
+        Self {
+            lab_from_segment: self.lab_from_segment[r.clone()].to_vec(),
+            sequence: self.sequence,
+            angles_rad: self.angles_rad[r.clone()].to_vec(),
+            omega: self.omega[r.clone()].to_vec(),
+            alpha: self.alpha[r.clone()].to_vec(),
+            com: self.com[r.clone()].to_vec(),
+            com_acceleration: self.com_acceleration[r.clone()].to_vec(),
+        }
+    }
+}
+
 impl InverseDynamics {
+    /// The results of frames `frames` only (0-based; clamped to the trial): every per-frame
+    /// series cut to them (so index 0 is the window's first frame) and the near-straight-elbow
+    /// frames renumbered from it. The series are those of the whole trial — the filter and the
+    /// derivatives ran over all of it — and the mean lengths, the body segment parameters and
+    /// the two torque summaries stay the whole trial's.
+    pub fn window(&self, frames: std::ops::Range<usize>) -> Self {
+        let n = self.len();
+        let r = frames.start.min(n)..frames.end.clamp(frames.start.min(n), n);
+        Self {
+            source: self.source.clone(),
+            times_s: self.times_s[r.clone()].to_vec(),
+            options: self.options,
+            load_kg: self.load_kg,
+            hand_force: self.hand_force,
+            strength_nm: self.strength_nm,
+            lengths: self.lengths,
+            bsp: self.bsp,
+            hand_axis_landmarks: self.hand_axis_landmarks,
+            hand: self.hand.window(&r),
+            forearm: self.forearm.window(&r),
+            upper_arm: self.upper_arm.window(&r),
+            straight_elbow_frames: self
+                .straight_elbow_frames
+                .iter()
+                .filter(|&&f| r.contains(&f))
+                .map(|f| f - r.start)
+                .collect(),
+            dynamic_loads: self.dynamic_loads[r.clone()].to_vec(),
+            static_loads: self.static_loads[r.clone()].to_vec(),
+            dynamic_summary: self.dynamic_summary,
+            static_summary: self.static_summary,
+        }
+    }
+
     /// Number of frames.
     pub fn len(&self) -> usize {
         self.times_s.len()

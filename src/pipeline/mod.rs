@@ -22,6 +22,7 @@ pub mod error;
 pub mod evaluation;
 pub mod progress;
 pub mod trial;
+mod window;
 
 pub use crate::dynamics::Load;
 pub use error::PipelineError;
@@ -31,7 +32,7 @@ pub use trial::{
     MotionReport, MotionSource, ReachReport, Trial, STATIC_POSTURE_FRAMES, STATIC_POSTURE_RATE_HZ,
 };
 
-use crate::dynamics::{inverse_dynamics, DynamicsOptions, HandForce, InverseDynamics};
+use crate::dynamics::{inverse_dynamics, DynamicsOptions, FrameLoads, HandForce, InverseDynamics};
 use crate::equilibrium::{
     assemble_from, empty_problem, geometry_system, GeometrySystem, SystemParameters, N_UNKNOWNS,
 };
@@ -99,6 +100,52 @@ pub struct Pipeline {
     /// geometry (nothing to draw); the results are the same bit for bit (the same arithmetic
     /// in the same chunks), but a change of ϑ recomputes the geometry.
     pub keep_geometry: bool,
+}
+
+/// What solving one chunk of frames needs: a borrow of the pipeline's stages.
+struct ChunkJob<'a> {
+    model: &'a Model,
+    postures: &'a [Posture],
+    loads: &'a [FrameLoads],
+    /// Cached geometric systems, the first of them frame `first`'s (none: each frame's is made
+    /// where it is solved).
+    systems: Option<&'a [GeometrySystem]>,
+    first: usize,
+    params: &'a SystemParameters,
+    opts: &'a SolveOptions,
+    chunk: usize,
+    progress: &'a Progress,
+}
+
+impl ChunkJob<'_> {
+    /// Chunk `k` of the trial's frames in time order, warm-starting the fast solver
+    /// ([`crate::solve::FastSolver`]); the problem buffer and the solver's workspace are reused.
+    fn solve(&self, k: usize) -> Result<Vec<FrameResult>, PipelineError> {
+        let mut solver = FastSolver::new();
+        let mut problem = empty_problem();
+        let n = self.postures.len();
+        let frames = k * self.chunk..(k * self.chunk + self.chunk).min(n);
+        let mut out = Vec::with_capacity(frames.len());
+        for i in frames {
+            self.progress.check()?;
+            let cached = self
+                .systems
+                .and_then(|c| i.checked_sub(self.first).and_then(|j| c.get(j)));
+            let system = frame_system(self.model, cached, &self.postures[i]);
+            let system = system.as_ref();
+            let ext = external_loads(&self.loads[i]);
+            assemble_from(self.model, system, &ext, self.params, &mut problem);
+            let s = solver
+                .solve_selected(&problem, self.opts)
+                .map_err(|source| PipelineError::Solve {
+                    frame: i + 1,
+                    source,
+                })?;
+            out.push(frame_result(&problem, system, self.params, s));
+            self.progress.frame_done();
+        }
+        Ok(out)
+    }
 }
 
 impl Pipeline {
@@ -347,6 +394,12 @@ impl Pipeline {
         Ok(&self.ensure_motion()?.motion)
     }
 
+    /// The phases of a synthesized reach (None for a motion file), running the motion stage
+    /// only.
+    pub fn phases(&mut self) -> Result<Option<&[Phase]>, PipelineError> {
+        Ok(self.ensure_motion()?.phases.as_deref())
+    }
+
     /// How the motion was read (gaps, unit, HHC), running the motion stage only.
     pub fn motion_report(&mut self) -> Result<&MotionReport, PipelineError> {
         Ok(&self.ensure_motion()?.report)
@@ -374,44 +427,25 @@ impl Pipeline {
             return Ok(());
         };
         // The cached systems, or none: each frame's is then made where it is solved.
-        let cached = self.geometry.as_ref().map(|g| g.systems.as_slice());
-        let progress = &self.progress;
+        let job = ChunkJob {
+            model: &self.model,
+            postures,
+            loads: if self.trial.dynamic {
+                &id.dynamic_loads
+            } else {
+                &id.static_loads
+            },
+            systems: self.geometry.as_ref().map(|g| g.systems.as_slice()),
+            first: 0,
+            params: &self.trial.params,
+            opts: &self.solve_options,
+            chunk: self.warm_start_chunk.max(1),
+            progress: &self.progress,
+        };
         let n = postures.len();
-        progress.start(n, 0);
-        let loads = if self.trial.dynamic {
-            &id.dynamic_loads
-        } else {
-            &id.static_loads
-        };
-        let model = &self.model;
-        let params = &self.trial.params;
-        let opts = &self.solve_options;
-        let chunk = self.warm_start_chunk.max(1);
-        // One chunk of frames in time order, warm-starting the fast solver
-        // ([`crate::solve::FastSolver`]); the problem buffer and the solver's workspace are
-        // reused.
-        let solve_chunk = |k: usize| -> Result<Vec<FrameResult>, PipelineError> {
-            let mut solver = FastSolver::new();
-            let mut problem = empty_problem();
-            let frames = k * chunk..(k * chunk + chunk).min(n);
-            let mut out = Vec::with_capacity(frames.len());
-            for i in frames {
-                progress.check()?;
-                let system = frame_system(model, cached.and_then(|c| c.get(i)), &postures[i]);
-                let system = system.as_ref();
-                let ext = external_loads(&loads[i]);
-                assemble_from(model, system, &ext, params, &mut problem);
-                let s = solver.solve_selected(&problem, opts).map_err(|source| {
-                    PipelineError::Solve {
-                        frame: i + 1,
-                        source,
-                    }
-                })?;
-                out.push(frame_result(&problem, system, params, s));
-                progress.frame_done();
-            }
-            Ok(out)
-        };
+        job.progress.start(n, 0);
+        let solve_chunk = |k: usize| job.solve(k);
+        let chunk = job.chunk;
         let n_chunks = n.div_ceil(chunk);
         #[cfg(not(target_arch = "wasm32"))]
         let results: Vec<Result<Vec<FrameResult>, PipelineError>> = if self.parallel {

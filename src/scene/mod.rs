@@ -41,7 +41,9 @@ pub use anatomy::BoneStyle;
 pub use camera::{OrbitCamera, View};
 pub use colormap::{Colormap, ColourRange, ColourSource, Rgba};
 pub use mesh::Mesh;
-pub use trial::{default_range, frame_at_time, muscle_value, trial_bounds, trial_points};
+pub use trial::{
+    default_range, frame_at_time, muscle_value, trial_bounds, trial_points, trial_points_of_poses,
+};
 
 pub use types::{
     BoneMeshes, Flags, Item, ItemId, ItemKind, Label, Legend, Scene, SceneError, SceneOptions,
@@ -61,7 +63,7 @@ pub fn build_at_time(
     build(src, f, options)
 }
 
-/// Build the scene of frame `f` (0-based; past the end: the last frame).
+/// Build the scene of the evaluation's frame `f` (0-based; past the end: the last frame).
 pub fn build(src: &SceneSource, f: usize, options: &SceneOptions) -> Result<Scene, SceneError> {
     let e = src.evaluation;
     let m = src.model;
@@ -77,7 +79,7 @@ pub fn build(src: &SceneSource, f: usize, options: &SceneOptions) -> Result<Scen
     if !solved {
         warnings.push(format!(
             "frame {} ({:.2} s) was not solved ({:?}): muscles are shown grey",
-            f + 1,
+            src.first_frame + f + 1,
             e.times_s[f],
             result.status
         ));
@@ -122,7 +124,7 @@ pub fn build(src: &SceneSource, f: usize, options: &SceneOptions) -> Result<Scen
         labels: out.labels,
         legend: items::legend(options, range, !src.evaluation.hand_force.is_zero()),
         background: BACKGROUND,
-        frame: f,
+        frame: src.first_frame + f,
         time_s: e.times_s[f],
         warnings,
     })

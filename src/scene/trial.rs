@@ -7,8 +7,9 @@
 use glam::Vec3 as V3;
 
 use super::colormap::{ColourRange, ColourSource};
-use super::types::{v, SceneError, SceneSource};
+use super::types::{v, BoneMeshes, SceneError, SceneSource};
 use crate::model::asset::Bone;
+use crate::model::geometry::{BonePoses, Model};
 
 /// The frame whose sample time is nearest `time_s` (frame-exact: no interpolation).
 pub fn frame_at_time(times_s: &[f64], time_s: f64) -> Result<usize, SceneError> {
@@ -106,7 +107,34 @@ pub fn trial_bounds(src: &SceneSource) -> (V3, V3) {
 /// floor.
 pub fn trial_points(src: &SceneSource) -> Vec<V3> {
     let geo = &src.evaluation.geometry;
-    let step = geo.len().div_ceil(24).max(1);
+    points_of(
+        src.model,
+        src.bones,
+        geo.len(),
+        |k| &geo[k].poses,
+        src.evaluation.target_point,
+    )
+}
+
+/// [`trial_points`] from the bone poses of every frame of a trial (for a camera fitted to the
+/// whole trial when only some frames are evaluated: [`crate::pipeline::Pipeline::bone_poses`]).
+pub fn trial_points_of_poses(
+    model: &Model,
+    bones: &BoneMeshes,
+    poses: &[BonePoses],
+    target: Option<crate::math::Vec3>,
+) -> Vec<V3> {
+    points_of(model, bones, poses.len(), |k| &poses[k], target)
+}
+
+fn points_of<'a>(
+    m: &Model,
+    bones: &BoneMeshes,
+    n: usize,
+    pose_of: impl Fn(usize) -> &'a BonePoses,
+    target: Option<crate::math::Vec3>,
+) -> Vec<V3> {
+    let step = n.div_ceil(24).max(1);
     let mut out = Vec::new();
     let moving = [
         Bone::Clavicle,
@@ -119,16 +147,17 @@ pub fn trial_points(src: &SceneSource) -> Vec<V3> {
     let boxes: Vec<_> = moving
         .iter()
         .filter_map(|&bone| {
-            let b = src.bones.get(bone).and_then(|mesh| mesh.bounds())?;
+            let b = bones.get(bone).and_then(|mesh| mesh.bounds())?;
             Some((bone, b))
         })
         .collect();
-    for (k, g) in geo.iter().enumerate() {
-        if k % step != 0 && k + 1 != geo.len() {
+    for k in 0..n {
+        if k % step != 0 && k + 1 != n {
             continue;
         }
+        let poses = pose_of(k);
         for &(bone, (lo, hi)) in &boxes {
-            let pose = super::types::mat4(g.poses.get(bone));
+            let pose = super::types::mat4(poses.get(bone));
             for c in 0..8 {
                 let p = V3::new(
                     if c & 1 == 0 { lo.x } else { hi.x },
@@ -139,14 +168,7 @@ pub fn trial_points(src: &SceneSource) -> Vec<V3> {
             }
         }
     }
-    out.extend(landmark_points(src));
-    out
-}
-
-/// The joint centres, grip and thorax landmarks over the trial (every frame), and the target
-/// [m].
-fn landmark_points(src: &SceneSource) -> Vec<V3> {
-    let m = src.model;
+    // The joint centres, grip and thorax landmarks in every frame, and the target.
     let marks = [
         (Bone::Thorax, "C7"),
         (Bone::Thorax, "IJ"),
@@ -159,15 +181,17 @@ fn landmark_points(src: &SceneSource) -> Vec<V3> {
         (Bone::Hand, "WJC"),
         (Bone::Hand, "grip"),
     ];
-    let mut out = Vec::new();
-    for g in &src.evaluation.geometry {
-        for (bone, name) in marks {
-            if let Some(p) = m.landmark(bone, name) {
-                out.push(v(g.poses.get(bone).apply(&p)));
-            }
+    let marks: Vec<_> = marks
+        .iter()
+        .filter_map(|&(bone, name)| Some((bone, m.landmark(bone, name)?)))
+        .collect();
+    for k in 0..n {
+        let poses = pose_of(k);
+        for (bone, p) in &marks {
+            out.push(v(poses.get(*bone).apply(p)));
         }
     }
-    if let Some(t) = src.evaluation.target_point {
+    if let Some(t) = target {
         out.push(v(t));
     }
     out

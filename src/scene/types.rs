@@ -211,7 +211,7 @@ pub struct Scene {
     pub legend: Legend,
     /// Background colour (sRGB).
     pub background: Rgba,
-    /// The frame shown (0-based) and its time [s].
+    /// The frame shown (0-based, counted in the trial: see [`SceneSource::first_frame`]).
     pub frame: usize,
     /// Time [s].
     pub time_s: f64,
@@ -359,6 +359,10 @@ pub struct SceneSource<'a> {
     pub bones: &'a BoneMeshes,
     /// The stability multiplier ϑ the trial was solved with.
     pub stability_multiplier: f64,
+    /// The trial's frame (0-based) that is the evaluation's first: 0, unless only a window of
+    /// the trial was evaluated ([`crate::pipeline::Pipeline::evaluate_frames`]). The scene's
+    /// [`Scene::frame`] and its messages count the trial's frames.
+    pub first_frame: usize,
 }
 
 pub(super) fn v(p: crate::math::Vec3) -> V3 {

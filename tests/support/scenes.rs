@@ -41,6 +41,7 @@ pub fn source<'a>(p: &'a Pipeline, e: &'a Evaluation, bones: &'a BoneMeshes) -> 
         evaluation: e,
         bones,
         stability_multiplier: p.trial().params.stability_multiplier,
+        first_frame: 0,
     }
 }
 
