@@ -744,3 +744,23 @@ fn bone_meshes_that_arrive_later_are_shown_without_a_new_solve() {
     assert_eq!(app.settings.scenario.subject.name, "female-mean");
     assert_eq!(app.bones_shown(), Some(BoneStyle::Anatomical));
 }
+
+#[test]
+fn settings_edited_by_hand_are_brought_into_range_and_the_status_says_so() {
+    let mut settings = shoulderlab::app::Settings::default();
+    settings.scenario.subject.stature_m = 2.4;
+    settings.scenario.theta = f64::NAN;
+    let mut app = ShoulderApp::with_settings(settings, None);
+    app.show_timings = false;
+    assert!(app.wait_for_solve(SOLVE), "solved");
+    assert_eq!(app.settings.scenario.subject.stature_m, 2.1);
+    assert_eq!(app.settings.scenario.theta, Scenario::default().theta);
+    assert!(app.error.is_none(), "{:?}", app.error);
+    assert!(
+        app.status
+            .starts_with("the saved stature 2.400 m is outside 1.4–2.1 m: set to 2.100 m; the saved ϑ is not a number: set to"),
+        "{}",
+        app.status
+    );
+    assert!(app.status.ends_with("Solved 175 frames"), "{}", app.status);
+}

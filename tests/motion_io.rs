@@ -210,7 +210,12 @@ fn trc_round_trip() {
     let leftovers: Vec<_> = std::fs::read_dir(path.parent().expect("dir"))
         .expect("list")
         .filter_map(Result::ok)
-        .filter(|e| e.file_name().to_string_lossy().contains(".tmp"))
+        // This test's own temporaries only: the other tests write beside it at the same time.
+        .filter(|e| {
+            e.file_name()
+                .to_string_lossy()
+                .starts_with(".round_trip.trc.tmp")
+        })
         .collect();
     assert!(leftovers.is_empty(), "{leftovers:?}");
 }

@@ -18,7 +18,10 @@ impl ShoulderApp {
     /// Ask for the current scenario to be solved (superseding any solve in flight).
     pub fn resolve(&mut self) {
         self.solver.request(self.settings.scenario.clone());
-        self.status = "solving…".into();
+        self.status = match &self.notice {
+            Some(n) => format!("{n} Solving…"),
+            None => "solving…".into(),
+        };
     }
 
     /// Whether a solve is awaited.
@@ -135,6 +138,9 @@ impl ShoulderApp {
                 self.error = Some(failure.to_string());
                 self.status = "not solved".into();
             }
+        }
+        if let Some(n) = self.notice.take() {
+            self.status = format!("{n} {}", upper_first(&self.status));
         }
     }
 
@@ -295,5 +301,14 @@ impl ShoulderApp {
             .then_some((self.settings.view, aspect));
         self.envelope.decorate(&mut scene, refit);
         Some(scene)
+    }
+}
+
+/// `s` with its first letter upper case (a status after a sentence).
+fn upper_first(s: &str) -> String {
+    let mut c = s.chars();
+    match c.next() {
+        Some(f) => f.to_uppercase().chain(c).collect(),
+        None => String::new(),
     }
 }

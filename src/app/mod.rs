@@ -104,6 +104,9 @@ pub struct ShoulderApp {
     /// What differs between the desktop and the browser (the browser's file picker and a PNG
     /// export waiting for the GPU; nothing on the desktop).
     pub platform: platform::PlatformState,
+    /// A sentence the status line shows before the next result's (the settings brought into
+    /// range at start-up).
+    notice: Option<String>,
 }
 
 impl ShoulderApp {
@@ -118,7 +121,10 @@ impl ShoulderApp {
     }
 
     /// The app with given settings and GPU (tests).
+    /// Values outside the sliders' ranges are brought into them, and the status line says so
+    /// ([`Settings::checked`]).
     pub fn with_settings(settings: Settings, gpu: Option<egui_wgpu::RenderState>) -> Self {
+        let (settings, notes) = settings.checked();
         let viewport = gpu.as_ref().map(|rs| viewport::Viewport::new(&rs.device));
         let mut app = Self {
             settings,
@@ -149,7 +155,11 @@ impl ShoulderApp {
             viewport_size: [800.0, 450.0],
             last_frame_time: None,
             platform: platform::PlatformState::new(),
+            notice: None,
         };
+        if !notes.is_empty() {
+            app.notice = Some(format!("{}.", notes.join("; ")));
+        }
         app.resolve();
         app
     }

@@ -97,6 +97,96 @@ impl Default for Settings {
     }
 }
 
+impl Settings {
+    /// The settings with every value the scenario panel's sliders take brought into its range
+    /// (a settings file edited by hand, or saved by another version): the subject's stature,
+    /// mass and strength, the target, the load and ϑ ([`crate::scenario::ranges`]). A value
+    /// outside is set to the nearest end, one that is not a number to the default's; each
+    /// change is said in a sentence (the app's status line shows them).
+    pub fn checked(mut self) -> (Self, Vec<String>) {
+        use crate::scenario::{
+            FieldRange, AZIMUTH_RANGE, DISTANCE_RANGE, ELEVATION_RANGE, LOAD_KG_RANGE,
+            LOAD_PCT_RANGE, MASS_RANGE, STATURE_RANGE, STRENGTH_RANGE, THETA_RANGE,
+        };
+        let d = Scenario::default();
+        let mut notes = Vec::new();
+        let mut fit = |name: &str, x: &mut f64, range: FieldRange, default: f64| {
+            let to = if !x.is_finite() {
+                default.clamp(range.min, range.max)
+            } else {
+                x.clamp(range.min, range.max)
+            };
+            if to != *x {
+                let unit = match range.unit {
+                    "" => String::new(),
+                    u => format!(" {u}"),
+                };
+                notes.push(if x.is_nan() {
+                    format!(
+                        "the saved {name} is not a number: set to {}{unit}",
+                        crate::math::eng(to)
+                    )
+                } else {
+                    format!(
+                        "the saved {name} {}{unit} is outside {}–{}{unit}: set to {}{unit}",
+                        crate::math::eng(*x),
+                        range.min,
+                        range.max,
+                        crate::math::eng(to)
+                    )
+                });
+                *x = to;
+            }
+        };
+        let sc = &mut self.scenario;
+        fit(
+            "stature",
+            &mut sc.subject.stature_m,
+            STATURE_RANGE,
+            d.subject.stature_m,
+        );
+        fit(
+            "mass",
+            &mut sc.subject.mass_kg,
+            MASS_RANGE,
+            d.subject.mass_kg,
+        );
+        fit(
+            "strength",
+            &mut sc.subject.strength_nm,
+            STRENGTH_RANGE,
+            d.subject.strength_nm,
+        );
+        fit("ϑ", &mut sc.theta, THETA_RANGE, d.theta);
+        let t = &mut sc.target;
+        fit(
+            "target azimuth",
+            &mut t.azimuth_deg,
+            AZIMUTH_RANGE,
+            d.target.azimuth_deg,
+        );
+        fit(
+            "target elevation",
+            &mut t.elevation_deg,
+            ELEVATION_RANGE,
+            d.target.elevation_deg,
+        );
+        fit(
+            "target distance",
+            &mut t.distance_pct,
+            DISTANCE_RANGE,
+            d.target.distance_pct,
+        );
+        match &mut sc.load {
+            crate::dynamics::Load::Kg(kg) => fit("load", kg, LOAD_KG_RANGE, 0.0),
+            crate::dynamics::Load::PercentOfStrength(p) => {
+                fit("load", p, LOAD_PCT_RANGE, 0.0);
+            }
+        }
+        (self, notes)
+    }
+}
+
 /// A drag of the hand's handle in progress (posture mode, [`super::posture`]): the plane it
 /// moves in (through the grip when the drag started, facing the camera), lab frame [m].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -119,6 +209,39 @@ pub enum MuscleSort {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn hand_edited_settings_are_brought_into_the_sliders_ranges() {
+        let (same, notes) = Settings::default().checked();
+        assert_eq!(same, Settings::default());
+        assert!(notes.is_empty(), "{notes:?}");
+        let mut s = Settings::default();
+        s.scenario.subject.stature_m = 2.4;
+        s.scenario.subject.mass_kg = f64::NAN;
+        s.scenario.theta = 7.0;
+        s.scenario.target.distance_pct = -5.0;
+        s.scenario.load = crate::dynamics::Load::Kg(1e308);
+        let (c, notes) = s.checked();
+        assert_eq!(c.scenario.subject.stature_m, 2.1);
+        assert_eq!(
+            c.scenario.subject.mass_kg,
+            Scenario::default().subject.mass_kg
+        );
+        assert_eq!(c.scenario.theta, 1.0);
+        assert_eq!(c.scenario.load, crate::dynamics::Load::Kg(15.0));
+        assert_eq!(notes.len(), 5, "{notes:?}");
+        assert!(
+            notes[0].contains("stature 2.400 m is outside 1.4–2.1 m: set to 2.100 m"),
+            "{notes:?}"
+        );
+        assert!(
+            notes
+                .iter()
+                .all(|n| !n.contains("e308") && !n.contains("00000")),
+            "{notes:?}"
+        );
+        assert!(c.scenario.validate().is_ok());
+    }
 
     #[test]
     fn settings_saved_before_the_hand_force_entry_and_posture_mode_still_read() {
