@@ -8,7 +8,7 @@
 //! | status | meaning |
 //! |---|---|
 //! | 0 | finished; every frame solved |
-//! | 1 | finished and every file written, but some frames were not solved ([`Status::Unsolved`]; the summary says which and what to change; for `pose`, the static hold was not solved) |
+//! | 1 | finished and every file written, but some frames were not solved ([`Status::Unsolved`]; the summary says which and what to change; for `pose`, the static hold was not solved; for `render` of one image, the frame it draws) |
 //! | 2 | error: nothing was computed or nothing was written (bad arguments, unreadable input, a refused output) |
 //! | 141 | standard output was closed by its reader (`shoulderlab … \| head`): the files were written, the printing stopped quietly (as a program killed by SIGPIPE) |
 
