@@ -144,10 +144,25 @@ pub fn draw_legend(img: &mut RgbaImage, legend: &Legend) {
         fill(img, x + bar_w, yy, 3 * s, s, ink);
         draw_text(img, x + bar_w + 5 * s, yy - 3 * s, &fmt(v), scale, ink);
     }
-    // The glyph key under the bar, right-aligned: a colour swatch and its meaning (not on
-    // small images, where it would cover the arm).
-    let mut ky = y + bar_h + 16 * s;
+    // The glyph key in the bottom right corner, right-aligned (not on small images, where it
+    // would cover the arm): under the bar it covered the hand of forward reaches, which the
+    // fitted camera puts at mid-height on the right. On a translucent plate, so that it stays
+    // legible over the floor or a load's line of action.
     let keys: &[(String, crate::scene::Rgba)] = if img.height >= 480 { &legend.keys } else { &[] };
+    let rows = keys.len() as i64;
+    let mut ky = i64::from(img.height) - margin - 11 * s * rows;
+    if let Some(widest) = keys.iter().map(|(t, _)| text_width(t, scale)).max() {
+        let w = i64::from(widest) + 16 * s;
+        let left = (i64::from(img.width) - margin - w + 3 * s).max(0);
+        fill(
+            img,
+            left,
+            ky - 2 * s,
+            w,
+            11 * s * rows + 2 * s,
+            [248, 248, 250, 170],
+        );
+    }
     for (text, colour) in keys {
         let tw = i64::from(text_width(text, scale));
         let tx = (i64::from(img.width) - margin - tw).max(0);
