@@ -3,18 +3,22 @@
 # module, its JS, and the anatomical bone meshes (bones.slbm, with their notice), which the page
 # fetches beside the module.
 #
-# Needs (installs nothing itself):
+# Needs (installs nothing itself but binaryen from npm, below):
 # - Debian's Rust, which can build std for wasm32 from source (rustup's toolchains here have no
 #   wasm32 target and cannot download one), and lld (/usr/bin/rust-lld links to it):
 #     apt-get install -y rustc-web cargo-web rust-web-src libstd-rust-web-dev lld-22
 # - wasm-bindgen-cli of exactly the wasm-bindgen version in Cargo.lock:
 #     cargo install wasm-bindgen-cli --version "$(web/build.sh --wasm-bindgen-version)"
-# Not wasm-opt: Debian's (binaryen 108) breaks the module.
+# - node and npm, for wasm-opt: binaryen from npm, pinned in web/package.json and
+#   web/package-lock.json (its wasm-opt is JS and wasm, no native binary); installed with `npm ci`
+#   in web/ when web/node_modules has not that version. Not Debian's wasm-opt: binaryen 108 breaks
+#   the module.
 #
 # Environment: WASM_TARGET_DIR (default target/wasm32, kept apart from native builds, which must
 # not see -Zbuild-std), WASM_PROFILE (release, default: Cargo.toml's size-optimised
 # wasm-release profile; native-release: the plain release profile; or dev), WASM_KEEP_NAMES=1 (keep function
-# names in the module, for stack traces).
+# names in the module, for stack traces), WASM_OPT (0: no wasm-opt; or its optimisation flag,
+# default -Oz).
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$repo"
@@ -63,6 +67,27 @@ have="$(wasm-bindgen --version | awk '{print $2}')"
 [ "$have" = "$want" ] ||
   fail "wasm-bindgen $have does not match wasm-bindgen $want in Cargo.lock: cargo install wasm-bindgen-cli --version $want"
 
+# wasm-opt from npm's binaryen (web/package.json), checked and installed before the long build.
+wasm_opt="${WASM_OPT:--Oz}"
+case "$wasm_opt" in
+  0) ;;
+  -O|-O[0-4]|-Os|-Oz) ;;
+  *) fail "WASM_OPT must be 0 (no wasm-opt) or one of -O, -O0 … -O4, -Os, -Oz, not $wasm_opt" ;;
+esac
+if [ "$wasm_opt" != 0 ]; then
+  command -v node >/dev/null && command -v npm >/dev/null ||
+    fail "node and npm are missing (for wasm-opt, npm's binaryen): apt-get install -y nodejs npm; or WASM_OPT=0 for no wasm-opt"
+  binaryen_want="$(node -p 'require("./web/package.json").dependencies.binaryen')"
+  binaryen_have="$(node -p 'try { require("./web/node_modules/binaryen/package.json").version } catch { "" }')"
+  if [ "$binaryen_have" != "$binaryen_want" ] || [ ! -x web/node_modules/.bin/wasm-opt ]; then
+    echo "web/build.sh: npm ci in web/ (binaryen $binaryen_want for wasm-opt, from web/package-lock.json)"
+    (cd web && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error) ||
+      fail "npm ci in web/ failed (binaryen for wasm-opt); or WASM_OPT=0 for no wasm-opt"
+  fi
+  web/node_modules/.bin/wasm-opt --version >/dev/null ||
+    fail "web/node_modules/.bin/wasm-opt does not run (node $(node --version))"
+fi
+
 target_dir="${WASM_TARGET_DIR:-$repo/target/wasm32}"
 profile="${WASM_PROFILE:-release}"
 case "$profile" in
@@ -90,8 +115,28 @@ rm -rf web/pkg
 names=(--remove-name-section)
 if [ "${WASM_KEEP_NAMES:-0}" = 1 ]; then names=(); fi
 wasm-bindgen --target web --no-typescript "${names[@]}" --out-dir web/pkg --out-name shoulderlab "$wasm"
-size=$(stat -c %s web/pkg/shoulderlab_bg.wasm)
-echo "web/build.sh: web/pkg/shoulderlab_bg.wasm is $size bytes ($(awk "BEGIN { printf \"%.1f\", $size / 1048576 }") MiB)"
+module=web/pkg/shoulderlab_bg.wasm
+sizes() {
+  local size gz
+  size=$(stat -c %s "$1")
+  gz=$(gzip -9 -c "$1" | wc -c)
+  echo "$size bytes ($(awk "BEGIN { printf \"%.2f\", $size / 1e6 }") MB), $gz bytes gzipped ($(awk "BEGIN { printf \"%.2f\", $gz / 1e6 }") MB, gzip -9)"
+}
+if [ "$wasm_opt" = 0 ]; then
+  echo "web/build.sh: $module is $(sizes "$module"); no wasm-opt (WASM_OPT=0)"
+else
+  echo "web/build.sh: $module from wasm-bindgen is $(sizes "$module")"
+  # The features are those rustc wrote into the module's target_features section (bulk memory,
+  # sign extension, mutable globals, non-trapping float-to-int, reference types, multivalue …),
+  # which wasm-opt reads; -g keeps the names that WASM_KEEP_NAMES=1 kept.
+  opt_names=()
+  if [ "${WASM_KEEP_NAMES:-0}" = 1 ]; then opt_names=(-g); fi
+  opt_started=$SECONDS
+  web/node_modules/.bin/wasm-opt "$wasm_opt" "${opt_names[@]}" "$module" -o "$module.opt" ||
+    fail "wasm-opt $wasm_opt failed on $module (WASM_OPT=0 builds without it)"
+  mv "$module.opt" "$module"
+  echo "web/build.sh: $module after wasm-opt $wasm_opt ($((SECONDS - opt_started)) s, binaryen $binaryen_want) is $(sizes "$module")"
+fi
 # The anatomical bone meshes are not in the module: the page fetches them beside it
 # (src/app/platform/web.rs), with the notice of the DAS4 meshes they are derived from.
 cp assets/model/bones.slbm web/pkg/bones.slbm

@@ -32,8 +32,9 @@ if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$want" ]; th
 fi
 export PATH="$HOME/.cargo/bin:$PATH"
 
-# playwright-core from the lock file; it never downloads a browser (and is told not to).
-step "npm ci (playwright-core)"
+# playwright-core and binaryen (wasm-opt, for web/build.sh) from the lock file; playwright-core
+# never downloads a browser (and is told not to).
+step "npm ci (playwright-core, and binaryen for web/build.sh's wasm-opt)"
 (cd web && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
 
 step "web/build.sh"
