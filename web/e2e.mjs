@@ -17,14 +17,14 @@
 // Open motion file… and finds it solved; downloads the tables and a PNG of the view and checks
 // them; turns View ▸ Anatomical bones off and on again. No console
 // error, page error or request off 127.0.0.1 is allowed. Writes screenshots and results.json
-// (timings) to OUT_DIR, and ends with "N passed, N failed".
+// (timings, the module's size and gzipped size) to OUT_DIR, and ends with "N passed, N failed".
 
 import { chromium } from "playwright-core";
 import { readFileSync, writeFileSync, mkdirSync, mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join, dirname } from "node:path";
 import { fileURLToPath } from "node:url";
-import { inflateSync } from "node:zlib";
+import { gzipSync, inflateSync } from "node:zlib";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const [base, outDir] = process.argv.slice(2);
@@ -313,6 +313,22 @@ const localOnly = (context, offsite) =>
     offsite.push(url.href);
     return route.abort();
   });
+
+// The module's size as served (web/build.sh prints it too, before and after wasm-opt): recorded,
+// not checked; the goal of issue 18 (under 7 MB, 2.5 MB gzipped) is not met yet.
+{
+  const wasmUrl = new URL("pkg/shoulderlab_bg.wasm", base).href;
+  try {
+    const res = await fetch(wasmUrl);
+    if (!res.ok) throw new Error(`HTTP ${res.status}`);
+    const bytes = Buffer.from(await res.arrayBuffer());
+    const gzipped = gzipSync(bytes, { level: 9 }).length;
+    results.module = { url: wasmUrl, bytes: bytes.length, gzip9_bytes: gzipped };
+    console.log(`module: ${wasmUrl} is ${bytes.length} bytes, ${gzipped} bytes gzipped (level 9)`);
+  } catch (e) {
+    check("the module can be fetched", false, `${wasmUrl}: ${e.message}`);
+  }
+}
 
 for (const mode of modes) {
   if (only && !only.includes(mode.name)) continue;
