@@ -110,7 +110,7 @@ env PATH="/usr/bin:$PATH" RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc RUSTC_BO
 wasm="$target_dir/wasm32-unknown-unknown/$profile_dir/shoulderlab.wasm"
 [ -f "$wasm" ] || fail "the build left no $wasm"
 rm -rf web/pkg
-# The name section (function names for stack traces, 2.5 MB) stays out unless WASM_KEEP_NAMES=1;
+# The name section (function names for stack traces, 1.6 MB) stays out unless WASM_KEEP_NAMES=1;
 # panic messages keep their file and line either way.
 names=(--remove-name-section)
 if [ "${WASM_KEEP_NAMES:-0}" = 1 ]; then names=(); fi
