@@ -424,6 +424,18 @@ fn posture_mode_screen_from_the_trials_hold() {
         (grip - target).norm()
     );
     assert_eq!(c.scenario.posture, angles, "the hold was solved");
+    // One solve of the hold, its angles on the sliders' 0.1° steps: the ghost is the posture
+    // shown before the click, whenever the solve finished.
+    assert_eq!(
+        app.previous.as_ref().map(|p| p.scenario.posture),
+        Some(DEFAULT_POSTURE)
+    );
+    for v in angles.values() {
+        assert!(
+            ((v * 10.0).round() - v * 10.0).abs() < 1e-9,
+            "{v} on a 0.1° step"
+        );
+    }
     h.snapshot("app_posture_hold");
 }
 

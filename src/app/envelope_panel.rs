@@ -124,7 +124,7 @@ impl ShoulderApp {
         let mut s = self.settings.scenario.clone();
         s.target = target;
         s.mode = Mode::Posture;
-        s.posture = angles.clamped();
+        s.posture = super::posture::on_slider_steps(angles.clamped());
         self.set_scenario(s);
         if !angles.within_ranges() {
             self.status = format!(

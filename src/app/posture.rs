@@ -18,6 +18,21 @@ use crate::scenario::posture::ANGLE_FIELDS;
 use crate::scenario::{Mode, PostureAngles, Scenario};
 use crate::scene::Scene;
 
+/// Decimals of the angle sliders. egui's slider rounds a value it shows to them on the next
+/// frame, so every posture the app sets is rounded first ([`on_slider_steps`]): otherwise an
+/// exact angle is solved, then rounded and solved again, and which of the two becomes the
+/// plots' "previous" ghost depends on when the first solve finished.
+const SLIDER_DECIMALS: usize = 1;
+
+/// `a` with every angle rounded to the sliders' step.
+pub(super) fn on_slider_steps(mut a: PostureAngles) -> PostureAngles {
+    let k = 10f64.powi(SLIDER_DECIMALS as i32);
+    for v in a.values_mut() {
+        *v = (*v * k).round() / k;
+    }
+    a
+}
+
 /// Radius of the hand's drag handle [points]; a press within [`HANDLE_GRAB`] of its centre
 /// grabs it.
 const HANDLE_RADIUS: f32 = 8.0;
@@ -58,7 +73,7 @@ impl ShoulderApp {
             ui.add(
                 egui::Slider::new(v, f.range.inclusive())
                     .text(format!("{} [°]", f.name))
-                    .fixed_decimals(1),
+                    .fixed_decimals(SLIDER_DECIMALS),
             )
             .on_hover_text(hint);
         }
@@ -67,7 +82,7 @@ impl ShoulderApp {
             .on_hover_text("start from the posture the synthesized reach holds at its target");
         if r.clicked() {
             match self.reach_hold_angles(s) {
-                Some(a) => s.posture = a,
+                Some(a) => s.posture = on_slider_steps(a),
                 None => {
                     self.error = Some(
                         "the reach's target is out of reach for this subject: no hold posture"
@@ -93,7 +108,7 @@ impl ShoulderApp {
         let Some(a) = self.reach_hold_angles(&s) else {
             return false;
         };
-        s.posture = a;
+        s.posture = on_slider_steps(a);
         self.set_scenario(s);
         true
     }
@@ -219,7 +234,7 @@ impl ShoulderApp {
             self.status = "there the arm would leave the sliders' ranges".into();
             return false;
         }
-        s.posture = angles;
+        s.posture = on_slider_steps(angles);
         self.set_scenario(s);
         true
     }
