@@ -49,7 +49,7 @@ impl Pipeline {
             });
         }
         let chunk = self.warm_start_chunk.max(1);
-        let last = frames.end.max(frames.start + 1).min(n).max(1) - 1;
+        let last = frames.end.max(frames.start.saturating_add(1)).min(n).max(1) - 1;
         let start = frames.start.min(last);
         // Whole chunks, so that each is warm-started from its own first frame as in the whole
         // solve.
