@@ -416,6 +416,37 @@ impl Pipeline {
         self.ensure_dynamics()
     }
 
+    /// The joint loads the solve balances: dynamic or static, as the trial asks.
+    fn loads_of<'a>(&self, id: &'a InverseDynamics) -> &'a [FrameLoads] {
+        if self.trial.dynamic {
+            &id.dynamic_loads
+        } else {
+            &id.static_loads
+        }
+    }
+
+    /// A job solving chunks of `postures` with the trial's loads, parameters and options;
+    /// `systems` are cached geometric systems from frame `first` on, if any.
+    fn chunk_job<'a>(
+        &'a self,
+        postures: &'a [Posture],
+        id: &'a InverseDynamics,
+        systems: Option<&'a [GeometrySystem]>,
+        first: usize,
+    ) -> ChunkJob<'a> {
+        ChunkJob {
+            model: &self.model,
+            postures,
+            loads: self.loads_of(id),
+            systems,
+            first,
+            params: &self.trial.params,
+            opts: &self.solve_options,
+            chunk: self.warm_start_chunk.max(1),
+            progress: &self.progress,
+        }
+    }
+
     fn ensure_solved(&mut self) -> Result<(), PipelineError> {
         self.ensure_system_stages()?;
         if let Some(frames) = &self.solved {
@@ -427,21 +458,12 @@ impl Pipeline {
             return Ok(());
         };
         // The cached systems, or none: each frame's is then made where it is solved.
-        let job = ChunkJob {
-            model: &self.model,
+        let job = self.chunk_job(
             postures,
-            loads: if self.trial.dynamic {
-                &id.dynamic_loads
-            } else {
-                &id.static_loads
-            },
-            systems: self.geometry.as_ref().map(|g| g.systems.as_slice()),
-            first: 0,
-            params: &self.trial.params,
-            opts: &self.solve_options,
-            chunk: self.warm_start_chunk.max(1),
-            progress: &self.progress,
-        };
+            id,
+            self.geometry.as_ref().map(|g| g.systems.as_slice()),
+            0,
+        );
         let n = postures.len();
         job.progress.start(n, 0);
         let solve_chunk = |k: usize| job.solve(k);
@@ -471,12 +493,7 @@ impl Pipeline {
         let (Some(m), Some((id, _))) = (&self.motion, &self.dynamics) else {
             return Ok(None);
         };
-        let loads = if self.trial.dynamic {
-            &id.dynamic_loads
-        } else {
-            &id.static_loads
-        };
-        let (Some(posture), Some(l)) = (m.postures.get(i), loads.get(i)) else {
+        let (Some(posture), Some(l)) = (m.postures.get(i), self.loads_of(id).get(i)) else {
             return Ok(None);
         };
         let cached = self.geometry.as_ref().and_then(|g| g.systems.get(i));

@@ -9,7 +9,7 @@
 
 use std::ops::Range;
 
-use super::{summarise, ChunkJob, Evaluation, MotionStage, Pipeline, PipelineError};
+use super::{summarise, Evaluation, MotionStage, Pipeline, PipelineError};
 use crate::analysis::exertion::TimeWindow;
 use crate::equilibrium::geometry_system;
 use crate::model::geometry::BonePoses;
@@ -55,11 +55,6 @@ impl Pipeline {
         // solve.
         let lo = start / chunk * chunk;
         let hi = (last / chunk * chunk + chunk).min(n);
-        let loads = if self.trial.dynamic {
-            &id.dynamic_loads
-        } else {
-            &id.static_loads
-        };
         let (geometry, results) = match (&self.geometry, &self.solved) {
             (Some(g), Some(solved)) => (g.geometry[lo..hi].to_vec(), solved[lo..hi].to_vec()),
             _ => {
@@ -71,17 +66,7 @@ impl Pipeline {
                     .iter()
                     .map(|g| geometry_system(&self.model, g))
                     .collect();
-                let job = ChunkJob {
-                    model: &self.model,
-                    postures: &m.postures,
-                    loads,
-                    systems: Some(&systems),
-                    first: lo,
-                    params: &self.trial.params,
-                    opts: &self.solve_options,
-                    chunk,
-                    progress: &self.progress,
-                };
+                let job = self.chunk_job(&m.postures, id, Some(&systems), lo);
                 job.progress.start(hi - lo, 0);
                 let mut results = Vec::with_capacity(hi - lo);
                 for k in lo / chunk..hi.div_ceil(chunk) {
