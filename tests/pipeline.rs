@@ -387,6 +387,82 @@ fn motion_file_trial_recovers_postures_and_forces() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// A subject facing another way in the lab is the same subject (D58): the landmarks of a reach
+/// behind the body (its torso twisted towards the target) give back the synthesized torso —
+/// lean, direction and twist — and the same markers turned 30° about the vertical give the
+/// same muscle forces (a file used to lose the thorax's turn, so the arm was posed facing +Y
+/// while the loads came from the turned markers).
+#[test]
+fn a_subject_facing_another_way_in_the_lab_gets_the_same_muscle_forces() {
+    use shoulderlab::math::{rot_z, Vec3};
+    use shoulderlab::model::asset::ModelAsset;
+    use shoulderlab::model::geometry::Model;
+    use shoulderlab::motion::postures_from_landmarks;
+    use shoulderlab::motion::reach::{synthesize_reach, ReachTiming};
+    use shoulderlab::pipeline::MotionSource;
+    let subject = Subject::male_mean();
+    let asset = ModelAsset::default_asset().expect("asset");
+    let model = Model::new(asset.clone(), subject.scale_factor(&asset));
+    let behind = Target {
+        azimuth_deg: 120.0,
+        elevation_deg: 35.0,
+        distance_pct: 85.0,
+    };
+    let trial = synthesize_reach(&model, &behind, &ReachTiming::default()).expect("reach");
+    // D58: 30° beyond the frontal plane, times cos²35°.
+    let expected = 30f64 * 35f64.to_radians().cos().powi(2);
+    assert!(
+        (trial.torso_twist.to_degrees() - expected).abs() < 1e-9,
+        "twist {}°, expected {expected}°",
+        trial.torso_twist.to_degrees()
+    );
+    let recovered = postures_from_landmarks(&trial.motion).expect("postures");
+    for (i, (a, b)) in trial.postures.iter().zip(&recovered).enumerate() {
+        let (ta, tb) = (a.torso(), b.torso());
+        assert!((ta.lean - tb.lean).abs() < 1e-6, "frame {i}: lean");
+        assert!((ta.twist - tb.twist).abs() < 1e-6, "frame {i}: twist");
+        if ta.lean > 1e-3 {
+            assert!(
+                (ta.azimuth - tb.azimuth).abs() < 1e-6,
+                "frame {i}: lean direction"
+            );
+        }
+    }
+    let run = |motion| {
+        let mut t = Trial::reach(subject.clone(), behind, Load::Kg(1.0));
+        t.source = MotionSource::Motion(motion);
+        Pipeline::new(t)
+            .expect("pipeline")
+            .evaluate()
+            .expect("evaluate")
+    };
+    let mut turned = trial.motion.clone();
+    let r = rot_z(30f64.to_radians());
+    for points in turned.landmarks.values_mut() {
+        for p in points.iter_mut() {
+            *p = r * *p + Vec3::new(0.4, -0.2, 0.0);
+        }
+    }
+    let (a, b) = (run(trial.motion.clone()), run(turned));
+    let mut compared = 0;
+    for (i, (fa, fb)) in a.frames.iter().zip(&b.frames).enumerate() {
+        assert_eq!(fa.status, fb.status, "frame {i}");
+        if fa.status != SolveStatus::Solved {
+            continue;
+        }
+        for k in 0..N_ELEMENTS {
+            let (xa, xb) = (fa.x[k], fb.x[k]);
+            assert!(
+                (xa - xb).abs() < 1e-3 * (1.0 + xa.abs()),
+                "frame {i}, element {}: {xa} vs {xb}",
+                k + 1
+            );
+        }
+        compared += 1;
+    }
+    assert!(compared > 150, "{compared} frames solved");
+}
+
 /// The exertion window (issue 14): a synthesized reach's torque summaries run from lift-off to
 /// return (0.5 … 6.5 s: 150 of the 175 frames at 25 Hz), a given window replaces it, and the window travels
 /// through the scenario, its run arguments and its share link.

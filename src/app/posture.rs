@@ -40,7 +40,7 @@ const HANDLE_RADIUS: f32 = 8.0;
 const HANDLE_GRAB: f32 = 14.0;
 
 /// What the hints of the angle sliders say, in [`ANGLE_FIELDS`] order.
-const ANGLE_HINTS: [&str; 7] = [
+const ANGLE_HINTS: [&str; 8] = [
     "the plane the arm is raised in: 0° abduction (frontal plane), 90° forward flexion",
     "the arm's elevation: 0° hanging, 90° horizontal, 180° overhead",
     "humeral axial rotation γ_h (positive: external)",
@@ -48,6 +48,7 @@ const ANGLE_HINTS: [&str; 7] = [
     "forearm rotation about its long axis: 0° palm forward with the arm hanging",
     "torso lean about L5/S1 towards the lean direction (negative: away)",
     "direction of the torso lean: 0° forward, 90° to the right",
+    "torso twist about its long axis: positive turns the chest to the right",
 ];
 
 impl ShoulderApp {
@@ -217,8 +218,7 @@ impl ShoulderApp {
             return false;
         };
         let start = s.posture.posture();
-        let torso = (start.torso_flexion, start.torso_azimuth);
-        let Some(sol) = solve_arm_from(&model, &target, torso, &start) else {
+        let Some(sol) = solve_arm_from(&model, &target, start.torso(), &start) else {
             self.status = "the hand cannot reach there".into();
             return false;
         };

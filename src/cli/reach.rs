@@ -83,7 +83,7 @@ pub fn reach(a: &ReachArgs) -> Result<super::Status> {
     let c = super::Console::new(is_stdout(&a.out));
     super::say!(
         c,
-        "subject {}  target A {}° E {}° D {} %  d_max {:.3} m  target ({:+.3}, {:+.3}, {:+.3}) m  torso lean {:.1}°",
+        "subject {}  target A {}° E {}° D {} %  d_max {:.3} m  target ({:+.3}, {:+.3}, {:+.3}) m  torso lean {:.1}°{}",
         scenario.subject.name,
         a.azimuth,
         a.elevation,
@@ -92,7 +92,12 @@ pub fn reach(a: &ReachArgs) -> Result<super::Status> {
         p.x,
         p.y,
         p.z,
-        reach.torso_lean.to_degrees()
+        reach.torso_lean.to_degrees(),
+        if reach.torso_twist == 0.0 {
+            String::new()
+        } else {
+            format!(", twist {:.1}°", reach.torso_twist.to_degrees())
+        }
     )?;
     let load_text = match a.load {
         Load::Kg(kg) => format!("{kg} kg"),

@@ -7,7 +7,7 @@
 //! `subject`, `azimuth, elevation, distance` (the target: deg, deg, % of maximum reach), `status`
 //! (`solved`, `not_solved`, `unreachable`), `target_x_m, target_y_m, target_z_m` (the grip at
 //! the hold, lab frame), the hold posture `plane_deg, humeral_elevation_deg, rotation_deg,
-//! elbow_deg, forearm_deg, torso_lean_deg, torso_lean_azimuth_deg` (as `shoulderlab pose`
+//! elbow_deg, forearm_deg, torso_lean_deg, torso_lean_azimuth_deg, torso_twist_deg` (as `shoulderlab pose`
 //! takes them: humeral elevation 0 = hanging), `load_kg, shoulder_torque_nm` (static resultant
 //! at GH), `effort_eq7, effort_eq8` (Borg CR-10, raw regression values; τn the hold's static
 //! torque over τS, D55), `max_nmfp` (fraction of F_max), `max_nmfp_element` (Appendix F number),
@@ -25,7 +25,7 @@ use crate::envelope::Envelope;
 use crate::model::asset::ELEMENT_NAMES;
 
 /// The header (module docs).
-pub const ENVELOPE_COLUMNS: [&str; 25] = [
+pub const ENVELOPE_COLUMNS: [&str; 26] = [
     "subject",
     "azimuth",
     "elevation",
@@ -41,6 +41,7 @@ pub const ENVELOPE_COLUMNS: [&str; 25] = [
     "forearm_deg",
     "torso_lean_deg",
     "torso_lean_azimuth_deg",
+    "torso_twist_deg",
     "load_kg",
     "shoulder_torque_nm",
     "effort_eq7",
@@ -60,7 +61,7 @@ pub fn envelope_csv(env: &Envelope) -> String {
     let opt = |v: Option<f64>| v.map_or_else(String::new, cell);
     for p in &env.points {
         let tp = p.target_point;
-        let angles: [Option<f64>; 7] = match &p.posture {
+        let angles: [Option<f64>; 8] = match &p.posture {
             Some(q) => [
                 q.humerus.alpha.to_degrees(),
                 q.humerus.beta.to_degrees() + 90.0,
@@ -69,9 +70,10 @@ pub fn envelope_csv(env: &Envelope) -> String {
                 q.forearm_rotation.to_degrees(),
                 q.torso_flexion.to_degrees(),
                 q.torso_azimuth.to_degrees(),
+                q.torso_twist.to_degrees(),
             ]
             .map(Some),
-            None => [None; 7],
+            None => [None; 8],
         };
         let mut cells: Vec<String> = vec![
             format!("\"{}\"", env.subject.replace('"', "'")),

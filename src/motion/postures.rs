@@ -1,18 +1,18 @@
 //! Posture angles from landmark trajectories (motion files): the humerus Euler angles
 //! (dissertation eq 3.1's (3, −2, 1) sequence in the sternum frame), elbow flexion and torso
-//! lean of every frame, so that a file drives the same geometry model as a synthesized reach.
+//! lean and twist of every frame, so that a file drives the same geometry model as a synthesized reach.
 //!
 //! In: a [`Motion`] with HHC, EJC and WJC (and, for the sternum frame, IJ or SCJ, C7 and
 //! L5S1). Out: one [`Posture`] per frame, or the [`MotionError`] naming the landmark or frame.
 
 use crate::math::{Euler321, Rot, Vec3};
-use crate::model::geometry::Posture;
+use crate::model::geometry::{torso_angles, Posture};
 use crate::motion::joint_centres::sternum_frame;
 use crate::motion::{Motion, MotionError};
 
 /// Posture angles from landmark trajectories (files): humerus from HHC, EJC, WJC in the sternum
 /// frame (SCJ or IJ, C7, L5S1; the lab axes when they are missing), elbow flexion from the
-/// humerus and forearm axes, torso lean from the sternum frame's tilt. Forearm rotation is not
+/// humerus and forearm axes, torso lean and twist from the sternum frame. Forearm rotation is not
 /// measured by these landmarks and is 0.
 pub fn postures_from_landmarks(motion: &Motion) -> Result<Vec<Posture>, MotionError> {
     let get = |n: &str| motion.landmarks.get(n);
@@ -66,15 +66,16 @@ pub fn postures_from_landmarks(motion: &Motion) -> Result<Vec<Posture>, MotionEr
         );
         prev_alpha = hum.alpha;
         let elbow = xh.dot(&xf).clamp(-1.0, 1.0).acos();
-        let sz = sternum.column(2).into_owned();
-        let lean = sz.z.clamp(-1.0, 1.0).acos();
-        let azimuth = if lean > 1e-9 { sz.x.atan2(sz.y) } else { 0.0 };
+        // The whole thorax orientation: a subject facing any way in the lab (or turning)
+        // poses the model the same way relative to gravity and to the markers.
+        let (lean, azimuth, twist) = torso_angles(&sternum);
         out.push(Posture {
             humerus: hum,
             elbow_flexion: elbow,
             forearm_rotation: 0.0,
             torso_flexion: lean,
             torso_azimuth: azimuth,
+            torso_twist: twist,
         });
     }
     Ok(out)

@@ -288,6 +288,7 @@ impl Pipeline {
                     target_point: t.target_point,
                     d_max_m: t.d_max_m,
                     torso_lean: t.torso_lean,
+                    torso_twist: t.torso_twist,
                 });
                 (
                     t.motion,

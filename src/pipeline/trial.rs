@@ -161,4 +161,6 @@ pub struct ReachReport {
     pub d_max_m: f64,
     /// Torso lean at the target [rad].
     pub torso_lean: f64,
+    /// Torso twist at the target [rad], positive = turned right (D58).
+    pub torso_twist: f64,
 }

@@ -13,8 +13,8 @@
 //! - `theta`: the stability multiplier ϑ;
 //! - `window`: the exertion window `START:END` [s] (written only when set);
 //! - `mode`: `posture` for posture mode ([`super::Mode`]; written only then), with the angles
-//!   [deg] `plane`, `elev`, `rot`, `elbow`, `forearm`, `torso` and `leanaz` (the lean's
-//!   direction, written only when not 0) in the ranges of [`super::posture::ANGLE_FIELDS`].
+//!   [deg] `plane`, `elev`, `rot`, `elbow`, `forearm`, `torso`, `leanaz` (the lean's
+//!   direction) and `twist` (the torso's, D58; these two written only when not 0) in the ranges of [`super::posture::ANGLE_FIELDS`].
 //!   A link without `mode` is a trial (every link written before posture mode), so an angle
 //!   key needs `mode=posture`. The reach target is written in both modes: it is kept, and
 //!   switching back returns to it.
@@ -164,7 +164,7 @@ pub fn scenario_to_fragment(s: &Scenario) -> String {
     if s.mode == Mode::Posture {
         parts.push(("mode", Mode::Posture.name().into()));
         for (f, v) in ANGLE_FIELDS.iter().zip(s.posture.values()) {
-            if f.key != "leanaz" || v != 0.0 {
+            if !matches!(f.key, "leanaz" | "twist") || v != 0.0 {
                 parts.push((f.key, number(v)));
             }
         }
@@ -463,6 +463,14 @@ mod tests {
         let f = scenario_to_fragment(&s);
         assert!(f.ends_with("&leanaz=30"), "{f}");
         assert_eq!(apply_fragment(&Scenario::default(), &f), Ok(s.clone()));
+        s.posture.twist_deg = 20.5;
+        let f = scenario_to_fragment(&s);
+        assert!(f.ends_with("&leanaz=30&twist=20.5"), "{f}");
+        assert_eq!(apply_fragment(&Scenario::default(), &f), Ok(s.clone()));
+        assert!(apply_fragment(&Scenario::default(), "mode=posture&twist=41")
+            .expect_err("beyond the twist range")
+            .to_string()
+            .contains("41"));
         // The same scenario back in trial mode: the link of the trial, as before posture mode.
         let trial = Scenario {
             mode: Mode::Trial,

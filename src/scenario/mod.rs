@@ -402,6 +402,7 @@ impl Scenario {
         let plain = self.is_posture()
             && Subject::preset(&self.subject.name).as_ref() == Some(&self.subject)
             && p.lean_azimuth_deg == 0.0
+            && p.twist_deg == 0.0
             && crate::model::geometry::Posture::from_degrees(
                 p.plane_deg,
                 p.elevation_deg,

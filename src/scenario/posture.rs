@@ -9,12 +9,14 @@
 //! the axial rotation γ_h over the whole turn: D56).
 
 use crate::math::deg;
+#[cfg(test)]
+use crate::model::geometry::Torso;
 use crate::model::geometry::{Model, Posture};
 use crate::motion::reach::{hold_posture, Target};
 
 use super::ranges::{
     FieldRange, ARM_ELEVATION_RANGE, ELBOW_RANGE, FOREARM_RANGE, LEAN_AZIMUTH_RANGE, PLANE_RANGE,
-    ROTATION_RANGE, TORSO_RANGE,
+    ROTATION_RANGE, TORSO_RANGE, TWIST_RANGE,
 };
 
 /// An angle of posture mode outside its range: the field, the value and the range.
@@ -70,6 +72,9 @@ pub struct PostureAngles {
     /// Direction of the torso lean from straight ahead, positive to the right (0 = forward
     /// flexion, the only lean `shoulderlab pose` takes).
     pub lean_azimuth_deg: f64,
+    /// Torso twist about its long axis, positive = turned to the right (D58: the reach
+    /// synthesis turns towards targets behind the frontal plane).
+    pub twist_deg: f64,
 }
 
 /// The default posture: the arm raised 60° forward with the elbow flexed 30°, upright.
@@ -81,6 +86,7 @@ pub const DEFAULT_POSTURE: PostureAngles = PostureAngles {
     forearm_deg: 0.0,
     torso_deg: 0.0,
     lean_azimuth_deg: 0.0,
+    twist_deg: 0.0,
 };
 
 impl Default for PostureAngles {
@@ -100,8 +106,8 @@ pub struct AngleField {
     pub range: FieldRange,
 }
 
-/// The seven angles in [`PostureAngles`] order.
-pub const ANGLE_FIELDS: [AngleField; 7] = [
+/// The eight angles in [`PostureAngles`] order.
+pub const ANGLE_FIELDS: [AngleField; 8] = [
     AngleField {
         key: "plane",
         name: "plane of elevation",
@@ -137,11 +143,16 @@ pub const ANGLE_FIELDS: [AngleField; 7] = [
         name: "torso lean direction",
         range: LEAN_AZIMUTH_RANGE,
     },
+    AngleField {
+        key: "twist",
+        name: "torso twist",
+        range: TWIST_RANGE,
+    },
 ];
 
 impl PostureAngles {
     /// The angles in [`ANGLE_FIELDS`] order [deg].
-    pub fn values(&self) -> [f64; 7] {
+    pub fn values(&self) -> [f64; 8] {
         [
             self.plane_deg,
             self.elevation_deg,
@@ -150,11 +161,12 @@ impl PostureAngles {
             self.forearm_deg,
             self.torso_deg,
             self.lean_azimuth_deg,
+            self.twist_deg,
         ]
     }
 
     /// The angles as mutable references, in [`ANGLE_FIELDS`] order.
-    pub fn values_mut(&mut self) -> [&mut f64; 7] {
+    pub fn values_mut(&mut self) -> [&mut f64; 8] {
         [
             &mut self.plane_deg,
             &mut self.elevation_deg,
@@ -163,6 +175,7 @@ impl PostureAngles {
             &mut self.forearm_deg,
             &mut self.torso_deg,
             &mut self.lean_azimuth_deg,
+            &mut self.twist_deg,
         ]
     }
 
@@ -215,6 +228,7 @@ impl PostureAngles {
             forearm_rotation: deg(a.forearm_deg),
             torso_flexion: deg(a.torso_deg),
             torso_azimuth: deg(a.lean_azimuth_deg),
+            torso_twist: deg(a.twist_deg),
         }
     }
 
@@ -230,6 +244,7 @@ impl PostureAngles {
             forearm_deg: p.forearm_rotation.to_degrees(),
             torso_deg: p.torso_flexion.to_degrees(),
             lean_azimuth_deg: p.torso_azimuth.to_degrees(),
+            twist_deg: p.torso_twist.to_degrees(),
         }
     }
 
@@ -303,7 +318,7 @@ mod tests {
         let m = Model::new(asset.clone(), subject.scale_factor(&asset));
         let p = DEFAULT_POSTURE.posture();
         let grip = grip_position(&m, &p);
-        let sol = solve_arm_from(&m, &grip, (0.0, 0.0), &p).expect("the same grip");
+        let sol = solve_arm_from(&m, &grip, Torso::UPRIGHT, &p).expect("the same grip");
         let a = PostureAngles::of_posture(&sol.posture);
         assert!(a.rotation_deg > 90.0, "{a:?}");
         assert!(a.within_ranges(), "{a:?}");

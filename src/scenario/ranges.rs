@@ -132,6 +132,13 @@ pub const LEAN_AZIMUTH_RANGE: FieldRange = FieldRange {
     max: 90.0,
     unit: "°",
 };
+/// Posture mode: torso twist about its long axis [deg], positive = turned right, within the
+/// reach synthesis' limit ([`crate::motion::reach::limits::MAX_TORSO_TWIST_DEG`]).
+pub const TWIST_RANGE: FieldRange = FieldRange {
+    min: -40.0,
+    max: 40.0,
+    unit: "°",
+};
 
 /// Plausibility limits of what a person can hold or a lab records (issue 16): a value outside
 /// them is refused unless the command's `--allow-implausible` lets it through. **Decision**

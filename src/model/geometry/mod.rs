@@ -13,7 +13,7 @@ pub use frame::{
     element_path, posed_attachments, wrapped_segment, BodyLoad, GeometryFrame, MusclePath,
     PathPoint, SplitPath,
 };
-pub use posture::{Posture, PostureError, POSTURE_RANGES};
+pub use posture::{Posture, PostureError, Torso, POSTURE_RANGES};
 
 use crate::math::{deg, rot_x, rot_z, Pose, Rot, Vec3};
 use crate::model::asset::{Bone, ModelAsset, WrapKind, N_ELEMENTS};
@@ -48,6 +48,35 @@ struct Joints {
     ai_in_scapula: Vec3,
     ejc_in_humerus: Vec3,
     wjc_in_forearm: Vec3,
+}
+
+/// The thorax's orientation in the lab (lab_from_thorax) for a lean of `lean` [rad] towards
+/// the azimuth `azimuth` [rad] (0 = forward, positive to the right) and a twist of `twist`
+/// [rad] about the thorax's own long axis, positive = turning right: the twist first, then the
+/// lean, which turns +z towards d = (sin az, cos az, 0) by a rotation of −lean about
+/// d × z = (cos az, −sin az, 0) (for az = 0, about +x: forward flexion).
+pub fn torso_rotation(lean: f64, azimuth: f64, twist: f64) -> Rot {
+    let lean_rot = if azimuth == 0.0 {
+        rot_x(-lean)
+    } else {
+        crate::math::rot_axis(&Vec3::new(azimuth.cos(), -azimuth.sin(), 0.0), -lean)
+    };
+    if twist == 0.0 {
+        lean_rot
+    } else {
+        lean_rot * rot_z(-twist)
+    }
+}
+
+/// The lean, its azimuth and the twist [rad] of a thorax orientation (lab_from_thorax): the
+/// inverse of [`torso_rotation`]. The azimuth is 0 when the thorax does not lean (below 1e-9
+/// rad); the twist is then the turn about the vertical.
+pub fn torso_angles(rot: &Rot) -> (f64, f64, f64) {
+    let z = rot.column(2).into_owned();
+    let lean = z.z.clamp(-1.0, 1.0).acos();
+    let azimuth = if lean > 1e-9 { z.x.atan2(z.y) } else { 0.0 };
+    let q = torso_rotation(lean, azimuth, 0.0).transpose() * rot;
+    (lean, azimuth, -q[(1, 0)].atan2(q[(0, 0)]))
 }
 
 impl Model {
@@ -158,7 +187,7 @@ impl Model {
     /// Bone poses for a posture (rhythm and ribcage constraint applied).
     pub fn pose(&self, posture: &Posture) -> (BonePoses, Girdle, RibcageAdjustment) {
         let girdle = self.rhythm.girdle(&posture.humerus);
-        let thorax = self.thorax_pose(posture.torso_flexion, posture.torso_azimuth);
+        let thorax = self.thorax_pose(&posture.torso());
         let (girdle, adj) = if self.ribcage_constraint {
             self.apply_ribcage_constraint(&thorax, girdle)
         } else {
@@ -167,18 +196,12 @@ impl Model {
         (self.chain(&thorax, &girdle, posture), girdle, adj)
     }
 
-    /// lab_from_thorax for a torso lean of `lean` [rad] towards `azimuth` [rad] (0 = forward),
+    /// lab_from_thorax for a torso's lean, its direction and twist ([`torso_rotation`]),
     /// pivoting about L5/S1.
-    pub fn thorax_pose(&self, lean: f64, azimuth: f64) -> Pose {
+    pub fn thorax_pose(&self, torso: &Torso) -> Pose {
         let l5_lab = Vec3::from(self.asset.reference.l5s1_in_lab) * self.scale;
         let l5_th = self.joints.l5s1_in_thorax;
-        // Leaning towards d = (sin az, cos az, 0) turns +z towards d: a rotation by −lean about
-        // d × z = (cos az, −sin az, 0) (for az = 0, about +x: forward flexion).
-        let rot = if azimuth == 0.0 {
-            rot_x(-lean)
-        } else {
-            crate::math::rot_axis(&Vec3::new(azimuth.cos(), -azimuth.sin(), 0.0), -lean)
-        };
+        let rot = torso_rotation(torso.lean, torso.azimuth, torso.twist);
         Pose {
             rot,
             origin: l5_lab - rot * l5_th,

@@ -26,6 +26,42 @@ pub struct Posture {
     /// Direction of the torso lean [rad] from straight ahead, positive to the subject's right
     /// (0 = forward flexion, 90° = lateral bend to the right).
     pub torso_azimuth: f64,
+    /// Torso twist [rad]: axial rotation of the thorax about its own long axis after the lean,
+    /// positive = turning to the subject's right (the sternum faces right of straight ahead).
+    /// A motion file's thorax takes whatever twist its landmarks give; the reach synthesis
+    /// turns the torso towards targets behind the frontal plane (docs/model.md §2.3, D58).
+    pub torso_twist: f64,
+}
+
+/// The torso's part of a [`Posture`]: lean, the lean's direction and twist [rad] (the posture's
+/// `torso_flexion`, `torso_azimuth` and `torso_twist`).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Torso {
+    /// Lean about L5/S1 [rad], positive = towards `azimuth`.
+    pub lean: f64,
+    /// Direction of the lean [rad] from straight ahead, positive to the right.
+    pub azimuth: f64,
+    /// Twist about the thorax's long axis [rad], positive = turning right.
+    pub twist: f64,
+}
+
+impl Torso {
+    /// Upright and facing forward.
+    pub const UPRIGHT: Torso = Torso {
+        lean: 0.0,
+        azimuth: 0.0,
+        twist: 0.0,
+    };
+
+    /// The lean and the twist scaled by `s` (the lean's direction kept): the torso a share `s`
+    /// of the way from upright.
+    pub fn scaled(self, s: f64) -> Torso {
+        Torso {
+            lean: self.lean * s,
+            twist: self.twist * s,
+            ..self
+        }
+    }
 }
 
 /// A posture outside the range the model covers.
@@ -84,7 +120,27 @@ impl Posture {
             forearm_rotation: deg(forearm),
             torso_flexion: deg(torso),
             torso_azimuth: 0.0,
+            torso_twist: 0.0,
         })
+    }
+
+    /// The torso's lean, its direction and twist.
+    pub fn torso(&self) -> Torso {
+        Torso {
+            lean: self.torso_flexion,
+            azimuth: self.torso_azimuth,
+            twist: self.torso_twist,
+        }
+    }
+
+    /// This posture with the torso `torso`.
+    pub fn with_torso(self, torso: Torso) -> Self {
+        Self {
+            torso_flexion: torso.lean,
+            torso_azimuth: torso.azimuth,
+            torso_twist: torso.twist,
+            ..self
+        }
     }
 
     /// Arm hanging, elbow extended, upright.
@@ -95,6 +151,7 @@ impl Posture {
             forearm_rotation: 0.0,
             torso_flexion: 0.0,
             torso_azimuth: 0.0,
+            torso_twist: 0.0,
         }
     }
 }

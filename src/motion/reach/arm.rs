@@ -1,7 +1,7 @@
 //! Inverse kinematics of the arm (docs/model.md §2.3): the posture that puts the grip on a point for
 //! a given torso lean, with the elbow swivel set by a continuous, path-independent rule.
 //!
-//! In: a [`Model`], a grip target [m] (lab) and a torso lean. Out: an [`ArmSolution`] (or
+//! In: a [`Model`], a grip target [m] (lab) and a torso posture. Out: an [`ArmSolution`] (or
 //! `None` when the arm cannot get there within the elbow range).
 //!
 //! Method:
@@ -31,7 +31,7 @@
 
 use crate::math::{rot_z, Euler321, Rot, Vec3};
 use crate::model::asset::Bone;
-use crate::model::geometry::{Model, Posture};
+use crate::model::geometry::{Model, Posture, Torso};
 
 use super::limits::{ELBOW_RANGE_DEG, IK_TOLERANCE_M};
 use super::types::ArmSolution;
@@ -142,10 +142,10 @@ pub fn grip_position(model: &Model, posture: &Posture) -> Vec3 {
         .apply(&model.landmark(Bone::Hand, "grip").unwrap_or_default())
 }
 
-/// The posture that puts the grip at `target` [m] (lab) with the torso leaning `torso.0` [rad]
-/// towards azimuth `torso.1` [rad] (module docs), or `None` if the grip cannot get there with
-/// the elbow inside its range. Forearm rotation stays 0.
-pub fn solve_arm(model: &Model, target: &Vec3, torso: (f64, f64)) -> Option<ArmSolution> {
+/// The posture that puts the grip at `target` [m] (lab) with the torso in `torso` (lean, its
+/// direction, twist; module docs), or `None` if the grip cannot get there with the elbow inside
+/// its range. Forearm rotation stays 0.
+pub fn solve_arm(model: &Model, target: &Vec3, torso: Torso) -> Option<ArmSolution> {
     solve_arm_from(model, target, torso, &Posture::hanging())
 }
 
@@ -155,17 +155,13 @@ pub fn solve_arm(model: &Model, target: &Vec3, torso: (f64, f64)) -> Option<ArmS
 pub fn solve_arm_from(
     model: &Model,
     target: &Vec3,
-    torso: (f64, f64),
+    torso: Torso,
     start: &Posture,
 ) -> Option<ArmSolution> {
     let chain = ArmChain::of(model);
-    let thorax = model.thorax_pose(torso.0, torso.1);
+    let thorax = model.thorax_pose(&torso);
     let to_thorax = thorax.rot.transpose();
-    let base = Posture {
-        torso_flexion: torso.0,
-        torso_azimuth: torso.1,
-        ..*start
-    };
+    let base = start.with_torso(torso);
     // The arm for a given GH (pointing at the target, the elbow flexion clamped to its range
     // where GH is still too far or too close), and the GH that arm puts the humeral head at.
     let arm_for = |gh: &Vec3| -> Option<Posture> {

@@ -13,8 +13,17 @@
 //! the shoulder for the elbow to fold to (150°) are reached by leaning away from them (up to
 //! [`MAX_TORSO_LEAN_AWAY_DEG`]).
 //!
+//! **Torso twist (Decision D58, docs/model.md §2.3).** A seated person reaching behind the
+//! frontal plane turns the torso towards the target: the twist is the target's azimuth beyond
+//! ±90° (from the seat-pan centre), up to [`MAX_TORSO_TWIST_DEG`], times the horizontal share
+//! of the target's direction (cos E), so that a far target lies no further behind the
+//! shoulder than the torso can turn, a high one needs less turn, and one straight overhead
+//! (azimuth undefined) none; targets in front or to the side get none. It is a function of the
+//! target alone, continuous except straight behind (180°).
+//!
 //! **Maximum reach** d_max(A, E) is the distance along the target line at which the grip just
-//! reaches with the elbow fully extended and the torso leaning [`MAX_TORSO_LEAN_DEG`].
+//! reaches with the elbow fully extended and the torso leaning [`MAX_TORSO_LEAN_DEG`] (and
+//! twisted by [`torso_twist`]).
 //!
 //! **Home position.** The hand rests on the bench top in front of the subject
 //! ([`home_point`]), where it is supported; the dissertation gives no dimensions.
@@ -23,11 +32,12 @@ use std::cell::Cell;
 
 use crate::math::{deg, Vec3};
 use crate::model::asset::Bone;
-use crate::model::geometry::{Model, Posture};
+use crate::model::geometry::{Model, Posture, Torso};
 
 use super::arm::{solve_arm_from, ArmChain};
 use super::limits::{
     COMFORT_ELBOW_MIN_DEG, ELBOW_RANGE_DEG, MAX_TORSO_LEAN_AWAY_DEG, MAX_TORSO_LEAN_DEG,
+    MAX_TORSO_TWIST_DEG,
 };
 use super::types::ArmSolution;
 
@@ -53,6 +63,35 @@ pub fn lean_azimuth(target: &Vec3) -> f64 {
     target.x.atan2(target.y).clamp(deg(-90.0), deg(90.0))
 }
 
+/// Torso twist for a target point [rad] (module docs, D58): its azimuth from straight ahead
+/// beyond ±90°, up to [`MAX_TORSO_TWIST_DEG`], times the horizontal share of its direction from
+/// the seat-pan centre (cos E: none for a target straight overhead, where the azimuth is
+/// undefined); positive (turning right) for targets behind on the right.
+pub fn torso_twist(target: &Vec3) -> f64 {
+    let horizontal = target.x.hypot(target.y);
+    let norm = target.norm();
+    if norm == 0.0 {
+        return 0.0;
+    }
+    let azimuth = target.x.atan2(target.y);
+    let behind = azimuth.abs() - std::f64::consts::FRAC_PI_2;
+    if behind > 0.0 {
+        azimuth.signum() * behind.min(deg(MAX_TORSO_TWIST_DEG)) * (horizontal / norm).powi(2)
+    } else {
+        0.0
+    }
+}
+
+/// The torso of a reach to `target` leaning `lean` [rad]: towards [`lean_azimuth`], twisted by
+/// [`torso_twist`].
+pub fn torso_for(target: &Vec3, lean: f64) -> Torso {
+    Torso {
+        lean,
+        azimuth: lean_azimuth(target),
+        twist: torso_twist(target),
+    }
+}
+
 /// IK at a given torso lean towards (or away from) the target's azimuth, its GH iteration
 /// started from `start`, the last posture found (the searches below try neighbouring leans one
 /// after another; each search starts from the hanging arm, so its answer depends on the target
@@ -63,7 +102,7 @@ fn arm_at_lean(
     lean: f64,
     start: &Cell<Posture>,
 ) -> Option<ArmSolution> {
-    let s = solve_arm_from(model, target, (lean, lean_azimuth(target)), &start.get())?;
+    let s = solve_arm_from(model, target, torso_for(target, lean), &start.get())?;
     start.set(s.posture);
     Some(s)
 }
@@ -198,17 +237,14 @@ pub fn reach_posture(model: &Model, target: &Vec3) -> Option<ArmSolution> {
 
 /// Farthest point [m from the seat centre] of the line along `u` that the grip reaches with a
 /// straight elbow at torso lean `lean` [rad], or `None`: the line meets the sphere about GH of
-/// the straight arm's radius; GH follows the arm through the rhythm to a fixed point.
+/// the straight arm's radius; GH follows the arm through the rhythm to a fixed point. The torso
+/// twists towards `u` as a hold there would ([`torso_twist`]).
 fn straight_reach_at(model: &Model, u: &Vec3, lean: f64) -> Option<f64> {
     let chain = ArmChain::of(model);
     let radius = chain.reach(0.0);
-    let az = lean_azimuth(u);
-    let mut posture = Posture {
-        torso_flexion: lean,
-        torso_azimuth: az,
-        ..Posture::hanging()
-    };
-    let to_thorax = model.thorax_pose(lean, az).rot.transpose();
+    let torso = torso_for(u, lean);
+    let mut posture = Posture::hanging().with_torso(torso);
+    let to_thorax = model.thorax_pose(&torso).rot.transpose();
     let mut d = 0.0;
     for _ in 0..50 {
         let (poses, _, _) = model.pose(&posture);

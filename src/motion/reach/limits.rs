@@ -24,13 +24,17 @@ pub const AXIAL_ROTATION_RANGE_DEG: (f64, f64) = (-70.0, 90.0);
 /// Largest torso lean towards a target [deg] (within the 74.7° ± 5.7° trunk flexion with the
 /// pelvis stabilised of Patel & Parmar 2022; RULA scores ≥ 60° as its worst trunk class).
 pub const MAX_TORSO_LEAN_DEG: f64 = 45.0;
+/// Largest torso twist towards a target behind the frontal plane [deg] (D58; within the
+/// 41.9° ± 3.4° seated trunk rotation to the right, 41.7° ± 3.4° to the left, of Patel &
+/// Parmar 2022, goniometry of 137 adults).
+pub const MAX_TORSO_TWIST_DEG: f64 = 40.0;
 /// Largest torso lean away from a target that is too close to fold the arm to [deg].
 pub const MAX_TORSO_LEAN_AWAY_DEG: f64 = 30.0;
 /// Inverse-kinematics tolerance on the grip position [m].
 pub const IK_TOLERANCE_M: f64 = 1e-6;
 
 /// Whether `p` lies inside the joint ranges reach synthesis keeps to (elbow, humeral axial
-/// rotation, torso lean); a small tolerance [deg] absorbs rounding.
+/// rotation, torso lean and twist); a small tolerance [deg] absorbs rounding.
 pub fn within_ranges(p: &Posture) -> Result<(), (&'static str, f64)> {
     let tol = 1e-6;
     let checks = [
@@ -44,6 +48,11 @@ pub fn within_ranges(p: &Posture) -> Result<(), (&'static str, f64)> {
             "torso",
             p.torso_flexion.to_degrees(),
             (-MAX_TORSO_LEAN_AWAY_DEG, MAX_TORSO_LEAN_DEG),
+        ),
+        (
+            "torso twist",
+            p.torso_twist.to_degrees(),
+            (-MAX_TORSO_TWIST_DEG, MAX_TORSO_TWIST_DEG),
         ),
     ];
     for (name, v, (lo, hi)) in checks {

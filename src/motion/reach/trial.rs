@@ -6,13 +6,13 @@
 //!
 //! Phases: rest 0.5 s, reach 1.5 s (minimum jerk, Flash & Hogan 1985), hold 3 s, return 1.5 s,
 //! rest to 7 s: 175 frames at 25 Hz. The path parameter s(t) follows the minimum-jerk profile;
-//! the torso lean follows it too (lean(s) = s · hold lean). The hold posture is
+//! the torso lean and twist follow it too (lean(s) = s · hold lean, likewise the twist). The hold posture is
 //! [`reach_posture`] of the target, the same posture a hold solved on its own gets; every other
 //! frame depends only on s and the target.
 //!
 //! **Hand path (Decision, docs/model.md §2.3).** The hand moves about the shoulder, not on a straight
-//! line: its distance from the shoulder centre c (the hanging arm's GH, carried with the torso
-//! lean) and the azimuth and elevation of its direction from c change linearly with s
+//! line: its distance from the shoulder centre c (the hanging arm's GH, carried with the torso's
+//! lean and twist) and the azimuth and elevation of its direction from c change linearly with s
 //! ([`HandPath`]). A straight line from the bench to a target above and behind the shoulder
 //! passes closer to the shoulder than the elbow can fold, and a great circle from the bench to
 //! a low target behind passes under the shoulder, where the plane of elevation is undefined;
@@ -20,7 +20,7 @@
 
 use crate::math::Vec3;
 use crate::model::asset::Bone;
-use crate::model::geometry::{Model, Posture};
+use crate::model::geometry::{Model, Posture, Torso};
 
 use super::arm::{solve_arm, solve_arm_from};
 use super::landmarks::landmark_motion;
@@ -130,18 +130,14 @@ pub struct HandPath {
 }
 
 impl HandPath {
-    /// The path from `home` [m] to `target` [m] (lab) for a hold lean `lean` [rad] towards
-    /// azimuth `azimuth` [rad].
-    pub fn new(model: &Model, home: &Vec3, target: &Vec3, lean: f64, azimuth: f64) -> Self {
-        let centre = |t: f64| {
-            let p = Posture {
-                torso_flexion: t,
-                torso_azimuth: azimuth,
-                ..Posture::hanging()
-            };
+    /// The path from `home` [m] to `target` [m] (lab) for the hold's torso `torso` (its lean
+    /// and twist reached along the path in proportion to s).
+    pub fn new(model: &Model, home: &Vec3, target: &Vec3, torso: Torso) -> Self {
+        let centre = |s: f64| {
+            let p = Posture::hanging().with_torso(torso.scaled(s));
             model.pose(&p).0.get(Bone::Humerus).origin
         };
-        let (c0, c1) = (centre(0.0), centre(lean));
+        let (c0, c1) = (centre(0.0), centre(1.0));
         Self {
             centre: (c0, c1),
             dir: ((home - c0).normalize(), (target - c1).normalize()),
@@ -236,13 +232,13 @@ pub fn synthesize_reach(
         distance_m: target_point.norm(),
         reason: reason.to_string(),
     };
-    let (lean, lean_azimuth) = (hold.torso_flexion, hold.torso_azimuth);
+    let torso = hold.torso();
     let home_point = home_point(model);
-    let home = solve_arm(model, &home_point, (0.0, lean_azimuth))
+    let home = solve_arm(model, &home_point, torso.scaled(0.0))
         .ok_or_else(|| unreachable("the home position is out of reach for this subject"))?
         .posture;
 
-    let path = HandPath::new(model, &home_point, &target_point, lean, lean_azimuth);
+    let path = HandPath::new(model, &home_point, &target_point, torso);
     let n = (t.total_s * t.sample_rate_hz).round() as usize;
     let mut postures: Vec<Posture> = Vec::with_capacity(n);
     let mut phases = Vec::with_capacity(n);
@@ -261,7 +257,7 @@ pub fn synthesize_reach(
             let p = path.at(s);
             let start = postures.last().copied().unwrap_or(home);
             // Where the interpolated lean does not suffice, this frame takes its own lean.
-            let x = solve_arm_from(model, &p, (lean * s, lean_azimuth), &start)
+            let x = solve_arm_from(model, &p, torso.scaled(s), &start)
                 .or_else(|| reach_posture(model, &p))
                 .ok_or_else(|| {
                     unreachable(&format!("the hand path is out of reach at t = {time:.2} s"))
@@ -286,8 +282,9 @@ pub fn synthesize_reach(
         target_point,
         d_max_m: d_max,
         home_point,
-        torso_lean: lean,
-        torso_lean_azimuth: lean_azimuth,
+        torso_lean: torso.lean,
+        torso_lean_azimuth: torso.azimuth,
+        torso_twist: torso.twist,
         motion,
         postures,
         phases,

@@ -88,6 +88,9 @@ pub struct SynthesizedTrial {
     pub torso_lean: f64,
     /// Direction of the torso lean [rad] (0 = forward, positive to the right).
     pub torso_lean_azimuth: f64,
+    /// Torso twist at the target [rad], positive = turned right (D58: towards targets behind
+    /// the frontal plane).
+    pub torso_twist: f64,
     /// Landmark trajectories (same type as a motion file gives).
     pub motion: Motion,
     /// Posture of every frame.
