@@ -467,10 +467,12 @@ mod tests {
         let f = scenario_to_fragment(&s);
         assert!(f.ends_with("&leanaz=30&twist=20.5"), "{f}");
         assert_eq!(apply_fragment(&Scenario::default(), &f), Ok(s.clone()));
-        assert!(apply_fragment(&Scenario::default(), "mode=posture&twist=41")
-            .expect_err("beyond the twist range")
-            .to_string()
-            .contains("41"));
+        assert!(
+            apply_fragment(&Scenario::default(), "mode=posture&twist=41")
+                .expect_err("beyond the twist range")
+                .to_string()
+                .contains("41")
+        );
         // The same scenario back in trial mode: the link of the trial, as before posture mode.
         let trial = Scenario {
             mode: Mode::Trial,
