@@ -272,7 +272,7 @@ fn synthesize_grid() -> Vec<GridTrial> {
 /// consecutive frames stays under 2.5 × its mean over the reach phase + 1°), the hold elbow at
 /// or above the comfortable minimum for D ≤ 85 %, every posture inside the elbow and torso
 /// ranges, and the humeral axial rotation inside the AAOS range (−70…90°) except for the two
-/// reaches up and behind the shoulder (A = 120°, E = 70°): NOT MET there, they reach 120–127°
+/// reaches up and behind the shoulder (A = 120°, E = 70°): NOT MET there, they reach 115–120°
 /// external (the swivel rule cannot lower it further); bounded here at 130° so that a worse
 /// rule is caught; docs/model.md §2.3.
 #[test]
