@@ -109,6 +109,40 @@ fn timing_phases_and_frames() {
     assert!(gh.z > 0.3, "the shoulder stays above the seat");
 }
 
+/// A target straight overhead is one point whatever azimuth it is given (its direction's
+/// horizontal part is cos 90° ≈ 6e-17 times the azimuth's direction): the same d_max and the
+/// same hold for every azimuth (before, azimuth 0° reached it leaning back 6.9° and 135° found
+/// no posture).
+#[test]
+fn a_target_straight_overhead_is_the_same_whatever_its_azimuth() {
+    use shoulderlab::motion::reach::hold_posture;
+    let model = model_for(&Subject::male_mean());
+    let at = |azimuth_deg: f64| {
+        hold_posture(
+            &model,
+            &Target {
+                azimuth_deg,
+                elevation_deg: 90.0,
+                distance_pct: 50.0,
+            },
+        )
+    };
+    let forward = at(0.0).expect("reachable straight ahead");
+    for a in [-90.0, 45.0, 90.0, 135.0, 180.0] {
+        let h = at(a).unwrap_or_else(|e| panic!("azimuth {a}: {e}"));
+        let (p, q) = (&h.posture, &forward.posture);
+        assert!((h.d_max_m - forward.d_max_m).abs() < 1e-9, "azimuth {a}: d_max");
+        assert!(
+            (p.humerus.to_rot() - q.humerus.to_rot()).norm() < 1e-6
+                && (p.elbow_flexion - q.elbow_flexion).abs() < 1e-6
+                && (p.torso_flexion - q.torso_flexion).abs() < 1e-6
+                && p.torso_azimuth == q.torso_azimuth
+                && p.torso_twist.abs() < 1e-9,
+            "azimuth {a}: {p:?} vs {q:?}"
+        );
+    }
+}
+
 #[test]
 fn unreachable_and_bad_targets_are_clear_errors() {
     let model = model_for(&Subject::female_mean());

@@ -59,9 +59,18 @@ pub fn home_point(model: &Model) -> Vec3 {
 
 /// Direction of the torso lean for a target point [rad]: the target's azimuth from straight
 /// ahead, limited to a lateral bend (a seated person does not lean backwards to the side).
+/// A target on the seat's vertical axis (within [`ON_AXIS_M`]) has no azimuth: forward, so
+/// that a target straight overhead is the same whatever azimuth it was given (its direction's
+/// cos 90° is 6e-17, not 0).
 pub fn lean_azimuth(target: &Vec3) -> f64 {
+    if target.x.hypot(target.y) < ON_AXIS_M {
+        return 0.0;
+    }
     target.x.atan2(target.y).clamp(deg(-90.0), deg(90.0))
 }
+
+/// A target point closer than this to the seat's vertical axis [m] is on it ([`lean_azimuth`]).
+pub const ON_AXIS_M: f64 = 1e-9;
 
 /// Torso twist for a target point [rad] (module docs, D58): its azimuth from straight ahead
 /// beyond ±90°, up to [`MAX_TORSO_TWIST_DEG`], times the horizontal share of its direction from
