@@ -131,7 +131,10 @@ fn a_target_straight_overhead_is_the_same_whatever_its_azimuth() {
     for a in [-90.0, 45.0, 90.0, 135.0, 180.0] {
         let h = at(a).unwrap_or_else(|e| panic!("azimuth {a}: {e}"));
         let (p, q) = (&h.posture, &forward.posture);
-        assert!((h.d_max_m - forward.d_max_m).abs() < 1e-9, "azimuth {a}: d_max");
+        assert!(
+            (h.d_max_m - forward.d_max_m).abs() < 1e-9,
+            "azimuth {a}: d_max"
+        );
         assert!(
             (p.humerus.to_rot() - q.humerus.to_rot()).norm() < 1e-6
                 && (p.elbow_flexion - q.elbow_flexion).abs() < 1e-6
