@@ -15,11 +15,13 @@
 //!
 //! **Torso twist (Decision D58, docs/model.md §2.3).** A seated person reaching behind the
 //! frontal plane turns the torso towards the target: the twist is the target's azimuth beyond
-//! ±90° (from the seat-pan centre), up to [`MAX_TORSO_TWIST_DEG`], times the horizontal share
-//! of the target's direction (cos E), so that a far target lies no further behind the
-//! shoulder than the torso can turn, a high one needs less turn, and one straight overhead
-//! (azimuth undefined) none; targets in front or to the side get none. It is a function of the
-//! target alone, continuous except straight behind (180°).
+//! ±90° (from the seat-pan centre), up to [`MAX_TORSO_TWIST_DEG`], times the square of the
+//! horizontal share of the target's direction (cos²E), so that a far target lies no further
+//! behind the shoulder than the torso can turn, a high one needs less turn, and one straight
+//! overhead (azimuth undefined) none; targets in front or to the side get none. It is a
+//! function of the target alone, continuous except straight behind (180°). The square is ours:
+//! with cos E the hold at azimuth 120°, elevation 70°, 60 % changed IK branch and its reach left
+//! the axial-rotation range (D58).
 //!
 //! **Maximum reach** d_max(A, E) is the distance along the target line at which the grip just
 //! reaches with the elbow fully extended and the torso leaning [`MAX_TORSO_LEAN_DEG`] (and
@@ -73,9 +75,9 @@ pub fn lean_azimuth(target: &Vec3) -> f64 {
 pub const ON_AXIS_M: f64 = 1e-9;
 
 /// Torso twist for a target point [rad] (module docs, D58): its azimuth from straight ahead
-/// beyond ±90°, up to [`MAX_TORSO_TWIST_DEG`], times the horizontal share of its direction from
-/// the seat-pan centre (cos E: none for a target straight overhead, where the azimuth is
-/// undefined); positive (turning right) for targets behind on the right.
+/// beyond ±90°, up to [`MAX_TORSO_TWIST_DEG`], times the squared horizontal share of its
+/// direction from the seat-pan centre (cos²E: none for a target straight overhead, where the
+/// azimuth is undefined); positive (turning right) for targets behind on the right.
 pub fn torso_twist(target: &Vec3) -> f64 {
     let horizontal = target.x.hypot(target.y);
     let norm = target.norm();
