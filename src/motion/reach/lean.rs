@@ -79,15 +79,12 @@ pub const ON_AXIS_M: f64 = 1e-9;
 /// direction from the seat-pan centre (cos²E: none for a target straight overhead, where the
 /// azimuth is undefined); positive (turning right) for targets behind on the right.
 pub fn torso_twist(target: &Vec3) -> f64 {
-    let horizontal = target.x.hypot(target.y);
-    let norm = target.norm();
-    if norm == 0.0 {
-        return 0.0;
-    }
     let azimuth = target.x.atan2(target.y);
     let behind = azimuth.abs() - std::f64::consts::FRAC_PI_2;
+    // Behind implies a horizontal offset (atan2(0, 0) = 0), so the norm is not 0 here.
     if behind > 0.0 {
-        azimuth.signum() * behind.min(deg(MAX_TORSO_TWIST_DEG)) * (horizontal / norm).powi(2)
+        let cos_e = target.x.hypot(target.y) / target.norm();
+        azimuth.signum() * behind.min(deg(MAX_TORSO_TWIST_DEG)) * cos_e * cos_e
     } else {
         0.0
     }
