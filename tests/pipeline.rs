@@ -64,10 +64,10 @@ fn check_frame(p: &Pipeline, eval: &Evaluation, i: usize) -> Result<(), String> 
     Ok(())
 }
 
-/// The 78-reach grid for both mean subjects: every solved frame is re-checked against its
-/// re-assembled system.
+/// The 78-reach grid for both mean subjects at ϑ = 1.0: every frame is solved (issue 14 item 4;
+/// docs/model.md §11.1 item 4) and re-checked against its re-assembled system.
 #[test]
-fn every_solved_frame_of_the_study_grid_is_in_equilibrium() {
+fn every_frame_of_the_study_grid_is_solved_and_in_equilibrium() {
     let subjects = [Subject::male_mean(), Subject::female_mean()];
     let mut failures = Vec::new();
     let mut solved = 0usize;
@@ -80,6 +80,7 @@ fn every_solved_frame_of_the_study_grid_is_in_equilibrium() {
                 Load::PercentOfStrength(0.0),
             ))
             .expect("pipeline");
+            assert_eq!(p.trial().params.stability_multiplier, 1.0);
             for pct in DISSERTATION_LOADS_PCT {
                 p.set_load(Load::PercentOfStrength(pct));
                 let eval = p.evaluate().expect("evaluates");
@@ -88,6 +89,10 @@ fn every_solved_frame_of_the_study_grid_is_in_equilibrium() {
                         solved += 1;
                     } else {
                         unsolved += 1;
+                        failures.push(format!(
+                            "{} {target:?} {pct}%: frame {i} not solved ({:?}, rows {:?})",
+                            subject.name, f.status, f.infeasible_rows
+                        ));
                         if f.infeasible_rows.is_empty() && f.status == SolveStatus::Infeasible {
                             failures.push(format!(
                                 "{} {target:?} {pct}%: frame {i} infeasible without rows",
@@ -104,7 +109,7 @@ fn every_solved_frame_of_the_study_grid_is_in_equilibrium() {
     }
     eprintln!("{solved} frames solved, {unsolved} not solved");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
-    assert!(solved > 20_000);
+    assert_eq!(solved, 2 * 78 * 175);
 }
 
 /// Lowering ϑ shrinks the feasible set: the optimal objective can only rise.
@@ -409,8 +414,8 @@ fn a_subject_facing_another_way_in_the_lab_gets_the_same_muscle_forces() {
         distance_pct: 85.0,
     };
     let trial = synthesize_reach(&model, &behind, &ReachTiming::default()).expect("reach");
-    // D58: 30° beyond the frontal plane, times cos²35°.
-    let expected = 30f64 * 35f64.to_radians().cos().powi(2);
+    // D58, D59: 30° beyond the frontal plane, in full below 65° of elevation.
+    let expected = 30.0;
     assert!(
         (trial.torso_twist.to_degrees() - expected).abs() < 1e-9,
         "twist {}°, expected {expected}°",

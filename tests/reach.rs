@@ -307,11 +307,8 @@ fn synthesize_grid() -> Vec<GridTrial> {
 /// Issue 14 acceptance over the 26 grid targets × every subject preset (the load does not
 /// change the kinematics): no jumps (for every bone the angle of the relative rotation between
 /// consecutive frames stays under 2.5 × its mean over the reach phase + 1°), the hold elbow at
-/// or above the comfortable minimum for D ≤ 85 %, every posture inside the elbow and torso
-/// ranges, and the humeral axial rotation inside the AAOS range (−70…90°) except for the two
-/// reaches up and behind the shoulder (A = 120°, E = 70°): NOT MET there, they reach 115–120°
-/// external (the swivel rule cannot lower it further); bounded here at 130° so that a worse
-/// rule is caught; docs/model.md §2.3.
+/// or above the comfortable minimum for D ≤ 85 %, and every posture inside the joint ranges
+/// (elbow, humeral axial rotation −70…90°, torso lean and twist; docs/model.md §2.3).
 #[test]
 fn grid_reaches_are_smooth_comfortable_and_in_range() {
     use shoulderlab::motion::reach::{axial_rotation, within_ranges, COMFORT_ELBOW_MIN_DEG};
@@ -352,18 +349,12 @@ fn grid_reaches_are_smooth_comfortable_and_in_range() {
                 hold.elbow_flexion.to_degrees()
             ));
         }
-        let limit = if t.azimuth_deg == 120.0 && t.elevation_deg == 70.0 {
-            130.0
-        } else {
-            90.0
-        };
         for (i, p) in trial.postures.iter().enumerate() {
-            match within_ranges(p) {
-                Err(("rotation", _)) | Ok(()) => {}
-                Err((field, v)) => failures.push(format!("{who}: frame {i}: {field} {v:.2}°")),
+            if let Err((field, v)) = within_ranges(p) {
+                failures.push(format!("{who}: frame {i}: {field} {v:.2}°"));
             }
             let rot = axial_rotation(p).to_degrees();
-            if !(-70.0..=limit).contains(&rot) {
+            if !(-70.0..=90.0).contains(&rot) {
                 failures.push(format!("{who}: frame {i}: axial rotation {rot:.2}°"));
             }
         }
@@ -437,4 +428,34 @@ fn hold_is_path_independent_and_d_max_is_a_straight_arm() {
         // lean is continuous, so between two of them the elbow may stay a little bent.
         assert!(elbow < 10.0, "{full:?}: elbow {elbow}° at d_max");
     }
+}
+
+/// The torso twist of D58 with the elevation fade of D59: the azimuth beyond ±90° (up to 40°)
+/// in full up to 65° of elevation, then × cos E / cos 65°, to 0 straight overhead; none in
+/// front or to the side; continuous in the elevation.
+#[test]
+fn torso_twist_turns_in_full_up_to_65_degrees_and_fades_to_none_overhead() {
+    use shoulderlab::motion::reach::lean::torso_twist;
+    let at = |a: f64, e: f64| {
+        let t = Target {
+            azimuth_deg: a,
+            elevation_deg: e,
+            distance_pct: 100.0,
+        };
+        torso_twist(&t.direction()).to_degrees()
+    };
+    let close = |a: f64, b: f64| (a - b).abs() < 1e-9;
+    assert!(close(at(120.0, 0.0), 30.0));
+    assert!(close(at(120.0, 35.0), 30.0));
+    assert!(close(at(120.0, 65.0), 30.0));
+    let fade = 70f64.to_radians().cos() / 65f64.to_radians().cos();
+    assert!(close(at(120.0, 70.0), 30.0 * fade), "{}", at(120.0, 70.0));
+    assert!(at(120.0, 90.0).abs() < 1e-9);
+    assert!(close(at(-150.0, 20.0), -40.0));
+    assert!(close(at(100.0, 10.0), 10.0));
+    for a in [0.0, 45.0, 90.0, -90.0] {
+        assert!(at(a, 30.0).abs() < 1e-12, "azimuth {a}");
+    }
+    // Continuous in the elevation across the start of the fade.
+    assert!((at(150.0, 65.0 - 1e-6) - at(150.0, 65.0 + 1e-6)).abs() < 1e-4);
 }

@@ -47,15 +47,15 @@ fn swivel_reference() -> Vec3 {
 
 /// Elbow swivel out of the "elbow down" plane [rad] for a reach along `u` (thorax frame):
 /// [`SWIVEL_OUT_MAX_DEG`] × the reach's component b along the horizontal lateral-back direction,
-/// less for upward reaches: ψ = ψ_max · max(0, b) · clamp(1 − 2 max(0, u_z), −1, 1) (0 for
-/// forward and cross-body reaches; for reaches up and behind the elbow swings the other way,
-/// which keeps their external rotation lowest). Coefficients chosen here to keep the humeral
-/// axial rotation of the study grid inside the AAOS range where it can be (docs/model.md §2.3). Reaching to the side and behind, the
-/// elbow lifts and the humerus turns inwards (without it the forearm would point up and the
-/// humerus would rotate externally by up to 135°, beyond the 90° AAOS limit).
+/// fading linearly with the reach's upward component: ψ = ψ_max · max(0, b) · (1 − max(0, u_z))
+/// (0 for forward and cross-body reaches and straight up; D59). Reaching to the side and
+/// behind, the elbow lifts and the humerus turns inwards: without it the forearm would point up
+/// and the humerus would rotate externally by up to 135°, beyond the 90° AAOS limit, and a
+/// lateral reach at shoulder height would hold the humerus about 85° externally rotated, where
+/// the model's muscles cannot hold half the subject's strength (docs/model.md §2.3.4, D59).
 pub fn swivel_out(u: &Vec3) -> f64 {
     let back_lateral = Vec3::new(1.0, -1.0, 0.0).normalize();
-    let share = u.dot(&back_lateral).max(0.0) * (1.0 - 2.0 * u.z.max(0.0)).clamp(-1.0, 1.0);
+    let share = u.dot(&back_lateral).max(0.0) * (1.0 - u.z.max(0.0));
     SWIVEL_OUT_MAX_DEG.to_radians() * share
 }
 

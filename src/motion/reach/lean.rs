@@ -13,15 +13,16 @@
 //! the shoulder for the elbow to fold to (150°) are reached by leaning away from them (up to
 //! [`MAX_TORSO_LEAN_AWAY_DEG`]).
 //!
-//! **Torso twist (Decision D58, docs/model.md §2.3).** A seated person reaching behind the
-//! frontal plane turns the torso towards the target: the twist is the target's azimuth beyond
-//! ±90° (from the seat-pan centre), up to [`MAX_TORSO_TWIST_DEG`], times the square of the
-//! horizontal share of the target's direction (cos²E), so that a far target lies no further
-//! behind the shoulder than the torso can turn, a high one needs less turn, and one straight
-//! overhead (azimuth undefined) none; targets in front or to the side get none. It is a
-//! function of the target alone, continuous except straight behind (180°). The square is ours:
-//! with cos E the hold at azimuth 120°, elevation 70°, 60 % changed IK branch and its reach left
-//! the axial-rotation range (D58).
+//! **Torso twist (Decisions D58, D59, docs/model.md §2.3).** A seated person reaching behind
+//! the frontal plane turns the torso towards the target: the twist is the target's azimuth
+//! beyond ±90° (from the seat-pan centre), up to [`MAX_TORSO_TWIST_DEG`], so that a far target
+//! lies no further behind the shoulder than the torso can turn; in full up to
+//! [`TWIST_FULL_ELEVATION_DEG`] of elevation, and above it fading with the horizontal share of
+//! the target's direction, cos E / cos [`TWIST_FULL_ELEVATION_DEG`], to none straight overhead
+//! (azimuth undefined); targets in front or to the side get none. It is a function of the
+//! target alone, continuous except straight behind (180°). The fade is ours (D59): with the
+//! cos²E of D58 a target up and behind the shoulder (azimuth 120°, elevation 70°) got 3.5° of
+//! twist and its reach 115–120° of external rotation.
 //!
 //! **Maximum reach** d_max(A, E) is the distance along the target line at which the grip just
 //! reaches with the elbow fully extended and the torso leaning [`MAX_TORSO_LEAN_DEG`] (and
@@ -39,7 +40,7 @@ use crate::model::geometry::{Model, Posture, Torso};
 use super::arm::{solve_arm_from, ArmChain};
 use super::limits::{
     COMFORT_ELBOW_MIN_DEG, ELBOW_RANGE_DEG, MAX_TORSO_LEAN_AWAY_DEG, MAX_TORSO_LEAN_DEG,
-    MAX_TORSO_TWIST_DEG,
+    MAX_TORSO_TWIST_DEG, TWIST_FULL_ELEVATION_DEG,
 };
 use super::types::ArmSolution;
 
@@ -74,9 +75,10 @@ pub fn lean_azimuth(target: &Vec3) -> f64 {
 /// A target point closer than this to the seat's vertical axis [m] is on it ([`lean_azimuth`]).
 pub const ON_AXIS_M: f64 = 1e-9;
 
-/// Torso twist for a target point [rad] (module docs, D58): its azimuth from straight ahead
-/// beyond ±90°, up to [`MAX_TORSO_TWIST_DEG`], times the squared horizontal share of its
-/// direction from the seat-pan centre (cos²E: none for a target straight overhead, where the
+/// Torso twist for a target point [rad] (module docs, D58, D59): its azimuth from straight
+/// ahead beyond ±90°, up to [`MAX_TORSO_TWIST_DEG`], in full for a target up to
+/// [`TWIST_FULL_ELEVATION_DEG`] above the seat-pan centre, above that times
+/// cos E / cos [`TWIST_FULL_ELEVATION_DEG`] (none for a target straight overhead, where the
 /// azimuth is undefined); positive (turning right) for targets behind on the right.
 pub fn torso_twist(target: &Vec3) -> f64 {
     let azimuth = target.x.atan2(target.y);
@@ -84,7 +86,8 @@ pub fn torso_twist(target: &Vec3) -> f64 {
     // Behind implies a horizontal offset (atan2(0, 0) = 0), so the norm is not 0 here.
     if behind > 0.0 {
         let cos_e = target.x.hypot(target.y) / target.norm();
-        azimuth.signum() * behind.min(deg(MAX_TORSO_TWIST_DEG)) * cos_e * cos_e
+        let weight = (cos_e / deg(TWIST_FULL_ELEVATION_DEG).cos()).min(1.0);
+        azimuth.signum() * behind.min(deg(MAX_TORSO_TWIST_DEG)) * weight
     } else {
         0.0
     }
@@ -144,9 +147,11 @@ fn least_lean(limit: f64, ok: &dyn Fn(f64) -> bool) -> Option<f64> {
 }
 
 /// Whether `target` is closer to the shoulder than the grip comes with the elbow fully flexed
-/// (upright torso, the hanging arm's GH).
+/// (upright torso twisted as for this target, the hanging arm's GH: the twist moves the
+/// shoulder, D59).
 fn too_close(model: &Model, target: &Vec3) -> bool {
-    let (poses, _, _) = model.pose(&Posture::hanging());
+    let upright = Posture::hanging().with_torso(torso_for(target, 0.0));
+    let (poses, _, _) = model.pose(&upright);
     let gh = poses.get(Bone::Humerus).origin;
     (target - gh).norm() < ArmChain::of(model).reach(deg(ELBOW_RANGE_DEG.1))
 }

@@ -28,6 +28,10 @@ pub const MAX_TORSO_LEAN_DEG: f64 = 45.0;
 /// 41.9° ± 3.4° seated trunk rotation to the right, 41.7° ± 3.4° to the left, of Patel &
 /// Parmar 2022, goniometry of 137 adults).
 pub const MAX_TORSO_TWIST_DEG: f64 = 40.0;
+/// Elevation of a target from the seat-pan centre [deg] up to which the torso twists in full
+/// towards a target behind the frontal plane; above it the twist fades to none straight
+/// overhead (D59, [`crate::motion::reach::lean::torso_twist`]).
+pub const TWIST_FULL_ELEVATION_DEG: f64 = 65.0;
 /// Largest torso lean away from a target that is too close to fold the arm to [deg].
 pub const MAX_TORSO_LEAN_AWAY_DEG: f64 = 30.0;
 /// Inverse-kinematics tolerance on the grip position [m].
