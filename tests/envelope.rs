@@ -214,11 +214,11 @@ fn the_envelope_does_not_depend_on_the_thread_count() {
 
 #[test]
 fn nothing_uncomputed_is_a_number_and_the_table_has_its_columns() {
-    // Elevation 90° straight up at 50 % and a few points out of reach on the default grid's
-    // edge: every kind of status.
+    // Elevation 90° straight up at 50 % and, straight behind at seat height, a line no point
+    // of which is within reach (d_max 0): every kind of status.
     let grid = EnvelopeGrid {
-        azimuth: GridAxis::new(75.0, 135.0, 15.0),
-        elevation: GridAxis::new(45.0, 90.0, 15.0),
+        azimuth: GridAxis::new(75.0, 180.0, 15.0),
+        elevation: GridAxis::new(0.0, 90.0, 15.0),
         distance: GridAxis::new(50.0, 100.0, 10.0),
     };
     let env = envelope(&Scenario::default(), &grid);

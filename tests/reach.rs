@@ -196,6 +196,27 @@ fn unreachable_and_bad_targets_are_clear_errors() {
     )
     .expect_err("too short");
     assert!(e.to_string().contains("total_s"));
+    // Straight behind at seat height no distance is within reach: the error says so, and
+    // not "0.000 m … lower the distance".
+    let e = synthesize_reach(
+        &model,
+        &Target {
+            azimuth_deg: 180.0,
+            elevation_deg: 0.0,
+            distance_pct: 85.0,
+        },
+        &ReachTiming::default(),
+    )
+    .expect_err("no point of the line is within reach");
+    assert!(matches!(e, ReachError::LineOutOfReach { .. }), "{e}");
+    let text = e.to_string();
+    assert!(
+        text.contains("azimuth 180°, elevation 0°")
+            && text.contains("choose another azimuth or elevation")
+            && !text.contains("0.000 m")
+            && !text.contains("lower the distance"),
+        "{text}"
+    );
 }
 
 #[test]

@@ -573,6 +573,10 @@ impl EnvelopeSolver {
                     .then(|| target.direction() * (target.distance_pct / 100.0 * d_max));
                 return Ok(EnvelopePoint::unreachable(target, tp, reason));
             }
+            Err(ReachError::LineOutOfReach { .. }) => {
+                let reason = "no point of this line is within reach".to_string();
+                return Ok(EnvelopePoint::unreachable(target, None, reason));
+            }
             Err(e) => return Err(PipelineError::from(e).into()),
         };
         self.pipeline

@@ -194,17 +194,20 @@ pub fn hold_posture_on_line(
 ) -> Result<HoldPosture, ReachError> {
     let distance = target.distance_pct / 100.0 * d_max_m;
     let target_point = target.direction() * distance;
-    let unreachable = |reason: &str| ReachError::Unreachable {
-        azimuth: target.azimuth_deg,
-        elevation: target.elevation_deg,
-        distance_m: distance,
-        reason: reason.to_string(),
-    };
     if d_max_m <= 0.0 || !d_max_m.is_finite() {
-        return Err(unreachable("no point of this line is within reach"));
+        return Err(ReachError::LineOutOfReach {
+            azimuth: target.azimuth_deg,
+            elevation: target.elevation_deg,
+        });
     }
     let posture = reach_posture(model, &target_point)
-        .ok_or_else(|| unreachable("inverse kinematics found no posture"))?
+        .ok_or_else(|| ReachError::Unreachable {
+            azimuth: target.azimuth_deg,
+            elevation: target.elevation_deg,
+            distance_m: distance,
+            reason: "inverse kinematics found no posture".to_string(),
+            advice: "lower the distance",
+        })?
         .posture;
     Ok(HoldPosture {
         posture,
@@ -226,16 +229,22 @@ pub fn synthesize_reach(
         target_point,
         d_max_m: d_max,
     } = hold_posture(model, target)?;
-    let unreachable = |reason: &str| ReachError::Unreachable {
+    let unreachable = |reason: &str, advice: &'static str| ReachError::Unreachable {
         azimuth: target.azimuth_deg,
         elevation: target.elevation_deg,
         distance_m: target_point.norm(),
         reason: reason.to_string(),
+        advice,
     };
     let torso = hold.torso();
     let home_point = home_point(model);
     let home = solve_arm(model, &home_point, torso.scaled(0.0))
-        .ok_or_else(|| unreachable("the home position is out of reach for this subject"))?
+        .ok_or_else(|| {
+            unreachable(
+                "the home position is out of reach for this subject",
+                "check the subject's stature and segment lengths",
+            )
+        })?
         .posture;
 
     let path = HandPath::new(model, &home_point, &target_point, torso);
@@ -260,7 +269,10 @@ pub fn synthesize_reach(
             let x = solve_arm_from(model, &p, torso.scaled(s), &start)
                 .or_else(|| reach_posture(model, &p))
                 .ok_or_else(|| {
-                    unreachable(&format!("the hand path is out of reach at t = {time:.2} s"))
+                    unreachable(
+                        &format!("the hand path is out of reach at t = {time:.2} s"),
+                        "lower the distance",
+                    )
                 })?;
             cache.push((s, x.posture));
             x.posture

@@ -113,7 +113,7 @@ pub enum ReachError {
         message: String,
     },
     /// The arm cannot reach the point.
-    #[error("target at azimuth {azimuth}°, elevation {elevation}°, {distance_m:.3} m from the seat centre is out of reach ({reason}); lower the distance")]
+    #[error("target at azimuth {azimuth}°, elevation {elevation}°, {distance_m:.3} m from the seat centre is out of reach ({reason}); {advice}")]
     Unreachable {
         /// Azimuth [deg].
         azimuth: f64,
@@ -123,6 +123,18 @@ pub enum ReachError {
         distance_m: f64,
         /// Why.
         reason: String,
+        /// What to do.
+        advice: &'static str,
+    },
+    /// No point of the target line is within reach: its maximum reach d_max is 0 (the line from
+    /// the seat-pan centre passes nowhere the seated subject's hand gets to, such as straight
+    /// behind at seat height), so no distance along it helps.
+    #[error("no point of the target line at azimuth {azimuth}°, elevation {elevation}° is within reach of the seated subject (its maximum reach is 0); choose another azimuth or elevation")]
+    LineOutOfReach {
+        /// Azimuth [deg].
+        azimuth: f64,
+        /// Elevation [deg].
+        elevation: f64,
     },
     /// Timing values that make no trial.
     #[error("timing field `{field}` = {value}: {message}")]
