@@ -328,9 +328,11 @@ fn fast_solver_matches_clarabel_on_every_frame_of_the_study_grid() {
 /// reach synthesis before issue 14) solved after 81 iterations with an iterate that, clamped
 /// into its bounds, missed the rows by 74 % (relative residual). The adapter now diagnoses such
 /// an answer. The new reach synthesis solves that frame, so the test now pins an infeasible
-/// hold frame of the new grid (azimuth 90°, elevation 35°, 85 %, frame 101; row 5 cannot be
-/// met): both solvers must diagnose it with the same rows (whether Clarabel's raw answer there
-/// also had a large residual was not re-checked).
+/// hold frame of the new grid (azimuth 90°, elevation 35°, 85 %, frame 101): both solvers must
+/// diagnose it with the same rows (whether Clarabel's raw answer there also had a large
+/// residual was not re-checked). The row that cannot be met was 5 (arm torque y) until D59
+/// (2026-12-24) turned that hold's humerus from 85° to 71° of external rotation; it is 4 (arm
+/// torque x) since.
 #[test]
 fn clarabel_solved_with_a_large_residual_is_diagnosed_infeasible() {
     let target = shoulderlab::motion::reach::Target {
@@ -359,6 +361,7 @@ fn clarabel_solved_with_a_large_residual_is_diagnosed_infeasible() {
             .as_ref()
             .map(|i| i.rows.iter().map(|r| r.0).collect::<Vec<_>>())
     };
-    assert_eq!(rows(&c), Some(vec![5]));
+    assert_eq!(rows(&c), Some(vec![4]));
     assert_eq!(rows(&f), rows(&c));
+    assert_eq!(shoulderlab::equilibrium::ROW_NAMES[4], "arm torque x");
 }
