@@ -22,6 +22,7 @@ pub mod envelope;
 pub mod envelope_panel;
 pub mod exports;
 pub mod file_dialog;
+pub mod fonts;
 pub mod menu;
 pub mod muscles;
 pub mod panels;
@@ -110,9 +111,10 @@ pub struct ShoulderApp {
 }
 
 impl ShoulderApp {
-    /// The app from eframe's creation context: remembered settings if any, the GPU if eframe
-    /// has a wgpu render state; the first solve starts at once.
+    /// The app from eframe's creation context: its fonts ([`fonts`]), remembered settings if any,
+    /// the GPU if eframe has a wgpu render state; the first solve starts at once.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        cc.egui_ctx.set_fonts(fonts::definitions());
         let settings = cc
             .storage
             .and_then(|s| eframe::get_value::<Settings>(s, STORAGE_KEY))
