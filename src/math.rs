@@ -143,7 +143,7 @@ impl Euler321 {
 }
 
 /// A rigid pose: `parent_from_child` rotation and the child origin in the parent frame.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Pose {
     /// `parent_from_child` rotation.
     pub rot: Rot,
@@ -258,5 +258,51 @@ mod tests {
         let r = e.to_rot();
         let back = Euler321::from_rot_near(&r, e.alpha);
         assert!((back.to_rot() - r).norm() < 1e-12);
+    }
+}
+
+/// Serde for the `&'static str` names some results carry (equation rows, landmark names), so that
+/// a result can cross to another module instance as bytes (the browser's solver worker,
+/// `app::wire`) and come back as the same names. A name read back is the program's own
+/// (interned: each distinct name is allocated once for the life of the program), so reading many
+/// results does not grow memory.
+pub mod static_str {
+    use std::sync::Mutex;
+
+    use serde::{Deserialize, Deserializer};
+
+    /// Names read back so far.
+    static INTERNED: Mutex<Vec<&'static str>> = Mutex::new(Vec::new());
+
+    /// The program's one copy of `s`.
+    pub fn intern(s: &str) -> &'static str {
+        let mut known = INTERNED.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(k) = known.iter().find(|k| **k == s) {
+            return k;
+        }
+        let k: &'static str = Box::leak(s.to_owned().into_boxed_str());
+        known.push(k);
+        k
+    }
+
+    /// A `&'static str` field.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<&'static str, D::Error> {
+        Ok(intern(&String::deserialize(d)?))
+    }
+
+    /// A `(&'static str, &'static str)` field.
+    pub fn pair<'de, D: Deserializer<'de>>(
+        d: D,
+    ) -> Result<(&'static str, &'static str), D::Error> {
+        let (a, b) = <(String, String)>::deserialize(d)?;
+        Ok((intern(&a), intern(&b)))
+    }
+
+    /// A `Vec<(&'static str, T)>` field.
+    pub fn named<'de, D: Deserializer<'de>, T: Deserialize<'de>>(
+        d: D,
+    ) -> Result<Vec<(&'static str, T)>, D::Error> {
+        let v = Vec::<(String, T)>::deserialize(d)?;
+        Ok(v.into_iter().map(|(n, x)| (intern(&n), x)).collect())
     }
 }

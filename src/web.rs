@@ -12,14 +12,21 @@
 //! before the first solve), `solve_ms`, `first_solved_ms` (page clock [ms] when the first solve was
 //! shown), `frame` (the cursor's frame), `nmfp_at_cursor` and `peak_nmfp` (38 muscles, the forces
 //! the list, plots and colours show), `checksum` (their sum over all frames) and `viewport`
-//! (where the 3D view is, `[x0, y0, x1, y1]` in CSS pixels at zoom 1) and `camera` (`yaw`,
+//! (where the 3D view is, `[x0, y0, x1, y1]` in CSS pixels at zoom 1), `theta_slider` (where
+//! the rail of the θ slider is, likewise) and `camera` (`yaw`,
 //! `pitch` [rad], `distance` [m] once the user has moved the view, else null).
+//!
+//! The solves run in a Web Worker with the module's second instance (`web/solver-worker.js`
+//! drives [`SolverService`]; `src/app/platform/web.rs` starts it). `?solve=off` in the page's
+//! URL switches solving off (nothing is solved: the end-to-end test measures the page's own
+//! tasks with it).
 
 use std::sync::Arc;
 
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
+use crate::app::solver_worker::SolveService;
 use crate::app::ShoulderApp;
 use crate::scenario::link::{apply_fragment, scenario_to_fragment};
 
@@ -48,6 +55,48 @@ pub async fn start(canvas_id: String) -> Result<(), JsValue> {
             Box::new(|cc| Ok(Box::new(WebApp::new(cc)))),
         )
         .await
+}
+
+/// The solver's side of the page's Web Worker (`web/solver-worker.js`, which
+/// `src/app/platform/web.rs` starts): the worker's own instance of the module runs
+/// [`SolveService`] on the jobs the page sends as bytes, one slice per [`SolverService::step`].
+#[wasm_bindgen]
+pub struct SolverService(SolveService);
+
+#[wasm_bindgen]
+impl SolverService {
+    /// Nothing cached yet; panics go to the worker's console with their message.
+    #[wasm_bindgen(constructor)]
+    #[allow(clippy::new_without_default)]
+    pub fn new() -> Self {
+        std::panic::set_hook(Box::new(|info| {
+            web_sys::console::error_1(&JsValue::from_str(&format!("solver worker: {info}")));
+        }));
+        Self(SolveService::new())
+    }
+
+    /// A newer job (its bytes): it replaces the one in flight.
+    pub fn submit(&mut self, job: &[u8]) {
+        self.0.submit(job);
+    }
+
+    /// One slice of the job in flight: its answer's bytes when it finished, else nothing.
+    pub fn step(&mut self) -> Option<Vec<u8>> {
+        self.0.step()
+    }
+
+    /// Whether a job is in flight or an answer waits.
+    pub fn busy(&self) -> bool {
+        self.0.busy()
+    }
+
+    /// [frames solved, frames to solve] of the job in flight.
+    pub fn progress(&self) -> Vec<u32> {
+        let (done, total) = self.0.progress();
+        [done, total]
+            .map(|n| u32::try_from(n).unwrap_or(u32::MAX))
+            .to_vec()
+    }
 }
 
 /// The app with what only the page has: the link in the URL and the published state.
@@ -106,6 +155,19 @@ impl WebApp {
             Err(e) => app.error = Some(e.to_string()),
         }
         app.set_scenario(scenario);
+        // `?solve=off`: the page without its solves (the end-to-end test's baseline for how
+        // long the page's own tasks are while a slider moves).
+        let search = web_sys::window()
+            .and_then(|w| w.location().search().ok())
+            .unwrap_or_default();
+        if search
+            .trim_start_matches('?')
+            .split('&')
+            .any(|kv| kv == "solve=off")
+        {
+            app.solver.switch_off();
+            app.status = "solving is switched off (?solve=off)".into();
+        }
         Self {
             app,
             fragment,
@@ -208,6 +270,7 @@ impl WebApp {
             "peak_nmfp": peak,
             "checksum": checksum,
             "viewport": a.viewport_rect.map(|r| [r.min.x, r.min.y, r.max.x, r.max.y]),
+            "theta_slider": a.theta_slider_rect.map(|r| [r.min.x, r.min.y, r.max.x, r.max.y]),
             "camera": a.camera.map(|c| serde_json::json!({
                 "yaw": c.yaw, "pitch": c.pitch, "distance": c.distance,
             })),

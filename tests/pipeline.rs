@@ -285,6 +285,76 @@ fn an_evaluation_is_cancelled_at_its_next_frame_and_leaves_no_half_solved_stage(
     }
 }
 
+/// The browser's solver worker evaluates in slices (a frame budget): each slice pauses with
+/// what it did kept (the geometry frame by frame, the solve in whole chunks), the next goes on
+/// from there, and the result is the unsliced one bit for bit. A change of ϑ between slices
+/// drops the paused solve's frames, not the finished geometry.
+#[test]
+fn a_budgeted_evaluation_pauses_goes_on_and_equals_the_whole_one() {
+    use shoulderlab::pipeline::{PipelineError, Progress};
+    let trial = Trial::reach(
+        Subject::male_mean(),
+        forward(),
+        Load::PercentOfStrength(25.0),
+    );
+    let whole = Pipeline::new(trial.clone())
+        .expect("pipeline")
+        .evaluate()
+        .expect("evaluates");
+    let mut p = Pipeline::new(trial.clone()).expect("pipeline");
+    p.progress = Progress::new();
+    let (mut slices, mut last_done) = (0, 0);
+    let sliced = loop {
+        p.progress.set_budget(40);
+        slices += 1;
+        assert!(slices < 100, "no end after {slices} slices");
+        match p.evaluate() {
+            Ok(e) => break e,
+            Err(PipelineError::Paused) => {
+                let (done, total) = p.progress.frames();
+                assert!(done >= last_done, "progress goes on: {done} after {last_done}");
+                assert!(done % 16 == 0 || done == total, "whole chunks: {done}");
+                last_done = done;
+            }
+            Err(e) => panic!("{e}"),
+        }
+    };
+    // 175 frames of geometry and 175 solved, 40 a slice (the solve may go on to the end of its
+    // chunk of 16, so up to 55): at least 7 slices.
+    assert!(slices >= 7, "{slices} slices");
+    assert_eq!(p.progress.frames(), (175, 175));
+    for (a, b) in sliced.frames.iter().zip(&whole.frames) {
+        assert_eq!(a.x, b.x);
+        assert_eq!(a.nmfp, b.nmfp);
+    }
+    assert_eq!(sliced.frames.len(), whole.frames.len());
+    assert_eq!(
+        shoulderlab::export::frames_csv(&sliced),
+        shoulderlab::export::frames_csv(&whole)
+    );
+
+    // Pause in the middle of the solve, then change ϑ: the geometry stays, the solve restarts.
+    let mut q = Pipeline::new(trial.clone()).expect("pipeline");
+    q.progress.set_budget(175 + 32);
+    assert!(matches!(q.evaluate(), Err(PipelineError::Paused)));
+    assert_eq!(q.cached(), (true, true, false));
+    assert!(q.progress.frames().0 >= 32, "{:?}", q.progress.frames());
+    let mut params = trial.params.clone();
+    params.stability_multiplier = 0.7;
+    q.set_params(params.clone()).expect("params");
+    q.progress.set_budget(0);
+    let changed = q.evaluate().expect("evaluates");
+    let mut fresh_trial = trial;
+    fresh_trial.params = params;
+    let fresh = Pipeline::new(fresh_trial)
+        .expect("pipeline")
+        .evaluate()
+        .expect("evaluates");
+    for (a, b) in changed.frames.iter().zip(&fresh.frames) {
+        assert_eq!(a.x, b.x);
+    }
+}
+
 #[test]
 fn parallel_equals_serial_bit_for_bit_and_rows_are_deterministic() {
     let trial = Trial::reach(

@@ -139,6 +139,8 @@ else
 fi
 # The anatomical bone meshes are not in the module: the page fetches them beside it
 # (src/app/platform/web.rs), with the notice of the DAS4 meshes they are derived from.
+# The solver's Web Worker (src/app/platform/web.rs starts it beside the module).
+cp web/solver-worker.js web/pkg/solver-worker.js
 cp assets/model/bones.slbm web/pkg/bones.slbm
 cp assets/model/LICENSE-DAS4 web/pkg/LICENSE-DAS4
 echo "web/build.sh: web/pkg/bones.slbm (the anatomical bone meshes, fetched by the page) is $(stat -c %s web/pkg/bones.slbm) bytes"

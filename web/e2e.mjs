@@ -606,6 +606,112 @@ for (const mode of modes) {
   r.first_solved_page_ms_blocked_median = median(r.first_solved_page_ms_blocked);
 }
 
+// ---- a ϑ drag of 2 s on WebGPU: the solves run in the page's Web Worker, so the page's own
+// tasks are no longer than with solving switched off (?solve=off) plus 20 ms, the curves follow
+// the slider (intermediate results shown while it moves), and the final result is that of a
+// fresh load of the same link ----
+const DRAG_STEPS = 20;
+const DRAG_STEP_MS = 100;
+// Press on the θ slider's handle (θ = 1, the rail's right end), move left in DRAG_STEPS steps
+// over 2 s, release; the longest main-thread task ("longtask", PerformanceObserver) meanwhile,
+// and the solves shown before the release.
+async function dragTheta(page) {
+  const s0 = await state(page);
+  const rail = s0.theta_slider;
+  if (!Array.isArray(rail)) throw new Error(`no θ slider published: ${JSON.stringify(rail)}`);
+  const y = (rail[1] + rail[3]) / 2;
+  const radius = (rail[3] - rail[1]) / 2;
+  const x0 = rail[2] - radius;
+  const x1 = rail[0] + 0.45 * (rail[2] - rail[0]);
+  await page.evaluate(() => {
+    window.__long = [];
+    window.__longObserver = new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) window.__long.push(e.duration);
+    });
+    window.__longObserver.observe({ type: "longtask" });
+  });
+  await page.mouse.move(x0, y);
+  await frames(page, 2);
+  await page.mouse.down();
+  await frames(page, 2);
+  const started = Date.now();
+  const solvedAtPress = (await state(page)).solved;
+  for (let k = 1; k <= DRAG_STEPS; k++) {
+    await page.mouse.move(x0 + ((x1 - x0) * k) / DRAG_STEPS, y);
+    const due = started + k * DRAG_STEP_MS;
+    await page.waitForTimeout(Math.max(0, due - Date.now()));
+  }
+  const during = (await state(page)).solved - solvedAtPress;
+  await page.mouse.up();
+  const dragMs = Date.now() - started;
+  await frames(page, 3);
+  const long = await page.evaluate(() => {
+    window.__longObserver.takeRecords().forEach((e) => window.__long.push(e.duration));
+    window.__longObserver.disconnect();
+    return window.__long;
+  });
+  return { longest: long.length ? Math.max(...long) : 0, longTasks: long.length, during, dragMs, solvedAtPress };
+}
+if (!only || only.includes("webgpu") || only.includes("drag")) {
+  const mode = modes[1];
+  console.log("--- θ drag (webgpu) ---");
+  const r = {};
+  results.drag = r;
+  const errors = [];
+  const profile = mkdtempSync(join(tmpdir(), "shoulderlab-e2e-drag-"));
+  const context = await launch(profile, mode);
+  try {
+    const page = context.pages()[0] ?? (await context.newPage());
+    page.on("console", (m) => {
+      if (m.type() === "error") errors.push(`console: ${m.text()}`);
+    });
+    page.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
+    await localOnly(context, []);
+    // Solving switched off: the page's own tasks during the same drag.
+    await page.goto(`${base}?solve=off#${scenario}`);
+    await page.waitForFunction(() => Array.isArray(window.shoulderlab_state?.theta_slider), null, { timeout: 120_000 });
+    await page.waitForTimeout(2000);
+    await frames(page, 5);
+    const off = await dragTheta(page);
+    let s = await state(page);
+    r.off = off;
+    check("θ drag, solving off: nothing is solved", s.solved === 0 && off.during === 0 && s.theta < 1,
+      `θ ${s.theta}, ${s.solved} solves, longest task ${off.longest.toFixed(0)} ms (${off.longTasks} long tasks)`);
+    // Solving on: the same drag.
+    await page.goto(`${base}#${scenario}`);
+    s = await waitSolved(page, 0, 240_000);
+    await page.waitForFunction(() => window.shoulderlab_state?.bones === "anatomical", null, { timeout: 30_000 });
+    await frames(page, 5);
+    const on = await dragTheta(page);
+    r.on = on;
+    s = await waitSolved(page, on.solvedAtPress + on.during, 120_000, "s.theta < 1");
+    await frames(page, 3);
+    s = await state(page);
+    const final = { theta: s.theta, checksum: s.checksum, fragment: s.fragment };
+    r.final = final;
+    check("θ drag: the page's longest task is no longer than with solving off plus 20 ms",
+      on.longest <= off.longest + 20,
+      `${on.longest.toFixed(0)} ms (${on.longTasks} long tasks) with the solves, ${off.longest.toFixed(0)} ms (${off.longTasks}) without, drag ${on.dragMs} ms`);
+    check("θ drag: at least 5 intermediate results are shown while the slider moves", on.during >= 5,
+      `${on.during} results shown during the drag, θ ends at ${final.theta}`);
+    await page.screenshot({ path: join(outDir, "webgpu-theta-drag.png") });
+    // A fresh load of the final link shows the same result.
+    await page.goto("about:blank");
+    await page.goto(`${base}#${final.fragment}`);
+    s = await waitSolved(page, 0, 240_000);
+    r.fresh = { theta: s.theta, checksum: s.checksum };
+    check("θ drag: the final result equals a fresh load of the same link",
+      s.theta === final.theta && s.checksum === final.checksum && s.fragment === final.fragment,
+      `θ ${final.theta}: checksum ${final.checksum} after the drag, ${s.checksum} fresh`);
+  } catch (e) {
+    check("θ drag: the run finished", false, e.message.split("\n")[0]);
+  } finally {
+    check("θ drag: no console or page errors", errors.length === 0, errors.slice(0, 5).join(" | "));
+    await context.close();
+    rmSync(profile, { recursive: true, force: true });
+  }
+}
+
 // ---- touch at 1024×768 (Chromium's touch emulation, WebGL2): one finger orbits, a pinch
 // zooms, the page stays usable ----
 if (!only || only.includes("touch")) {

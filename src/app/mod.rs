@@ -33,11 +33,13 @@ pub mod plots;
 pub mod posture;
 pub mod posture_plots;
 pub mod solver;
+pub mod solver_worker;
 pub mod state;
 pub mod summary;
 pub mod timeline;
 pub mod view;
 pub mod viewport;
+pub mod wire;
 
 use std::path::PathBuf;
 use std::time::Duration;
@@ -95,6 +97,9 @@ pub struct ShoulderApp {
     pub envelope: envelope::EnvelopeState,
     /// Where the 3D view was last drawn [points] (the browser build publishes it for its test).
     pub viewport_rect: Option<egui::Rect>,
+    /// Where the rail of the θ slider was last drawn [points] (the browser build publishes it
+    /// for its test, which drags it).
+    pub theta_slider_rect: Option<egui::Rect>,
     /// A drag of the hand's handle in progress (posture mode).
     pub hand_drag: Option<HandDrag>,
     gpu: Option<egui_wgpu::RenderState>,
@@ -150,6 +155,7 @@ impl ShoulderApp {
             show_timings: true,
             envelope: envelope::EnvelopeState::new(),
             viewport_rect: None,
+            theta_slider_rect: None,
             hand_drag: None,
             gpu,
             viewport,

@@ -47,11 +47,15 @@ impl ShoulderApp {
                 .text("strength τS [N·m]"),
         );
         ui.separator();
-        ui.add(
+        let theta = ui.add(
             egui::Slider::new(&mut s.theta, THETA_RANGE.inclusive())
                 .text("stability multiplier θ")
                 .fixed_decimals(2),
         );
+        // The rail (the response covers the value box and the text too).
+        let mut rail = theta.rect;
+        rail.set_width(ui.spacing().slider_width.min(rail.width()));
+        self.theta_slider_rect = Some(rail);
         let mut percent = matches!(s.load, Load::PercentOfStrength(_));
         ui.horizontal(|ui| {
             ui.label("hand load in");

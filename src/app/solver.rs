@@ -2,18 +2,24 @@
 //!
 //! In: a [`Scenario`] (and, for a motion file the browser read, its motion). Out: [`Solved`]
 //! (the evaluation and the model it was evaluated with), or a [`SolveFailure`] naming the file,
-//! frame or field. The [`Worker`] of the platform ([`super::platform`]) runs [`SolveCore`]: on
-//! the desktop on a thread that keeps its [`Pipeline`]s between jobs (one for the trial, one
-//! for posture mode, so that switching modes does not synthesize the reach again), so a ϑ or
-//! load change re-uses the cached geometry and dynamics; in the browser (one thread) the same
-//! code inline. A posture (posture mode) comes with its [`StaticHoldReport`].
-//! A newer job cancels the one in flight at its next frame ([`Progress`]) and replaces any
-//! queued one; the worker reports how many frames are solved so far.
+//! frame or field. The [`Worker`] of the platform ([`super::platform`]) runs [`SolveCore`],
+//! which keeps its [`Pipeline`]s between jobs (one for the trial, one for posture mode, so
+//! that switching modes does not synthesize the reach again), so a ϑ or load change re-uses the
+//! cached geometry and dynamics: on the desktop on a thread; in the browser in a Web Worker with
+//! its own instance of the module ([`super::solver_worker`]), the job and its answer crossing
+//! as bytes ([`super::wire`]), and, should that worker not start, inline on the page's thread.
+//! A newer job cancels the one in flight at its next frame ([`Progress`]; in the browser's
+//! worker after its current slice of about 12 ms) and replaces any queued one; the worker
+//! reports how many frames are solved so far.
+//!
+//! The worker answers with the evaluation alone ([`Answer`]); where the answer is taken
+//! ([`Solver::poll`]) it gets the model it is shown with (one per subject and rhythm form,
+//! [`ModelCache`]), its bone meshes and, in posture mode, its [`StaticHoldReport`].
 //!
 //! Anatomical bone meshes: on the desktop the embedded asset gives every model its meshes; in
-//! the browser the asset arrives later (fetched beside the module), and from then on each job
-//! carries it ([`FetchedBones`]), so that the cached model and every later one get their
-//! meshes (those the app already built for a shown model are adopted, not built again).
+//! the browser the asset arrives later (fetched beside the module), and from then on
+//! ([`FetchedBones`]) the cached model and every later one get their meshes (those the app
+//! already built for a shown model are adopted, not built again).
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -27,7 +33,7 @@ use crate::model::geometry::Model;
 use crate::model::rhythm::{AlphaCForm, DickersonRhythm};
 use crate::model::subject::Subject;
 use crate::motion::Motion;
-use crate::pipeline::{Evaluation, MotionSource, Pipeline, PipelineError, Progress};
+use crate::pipeline::{Evaluation, MotionSource, Pipeline, PipelineError, Progress, Trial};
 use crate::scenario::{Scenario, ScenarioError};
 use crate::scene::{BoneMeshes, BoneStyle};
 
@@ -65,6 +71,9 @@ pub enum SolveFailure {
     /// The model asset.
     #[error(transparent)]
     Asset(#[from] AssetError),
+    /// What the browser's solver worker answered, in its words (any of the above, as text).
+    #[error("{0}")]
+    Remote(String),
 }
 
 /// One request to the worker.
@@ -77,8 +86,6 @@ pub struct Job {
     pub motion: Option<Motion>,
     /// Its progress and cancel switch.
     pub progress: Progress,
-    /// The anatomical bone meshes that arrived after the start (the browser's fetch), if any.
-    pub bone_meshes: Option<FetchedBones>,
 }
 
 /// Anatomical bone meshes that arrived after the start (the browser fetches them beside its
@@ -102,11 +109,29 @@ impl FetchedBones {
     }
 }
 
-/// Keeps a pipeline per mode between jobs (trial, posture) and a model per subject.
+/// What the worker gives for a job: the evaluation and how long it took. The model it is shown
+/// with, its bone meshes and a posture's report are added where the answer is taken
+/// ([`Solver::poll`]), so that an answer can cross from the browser's Web Worker as bytes
+/// ([`super::wire`]).
+pub struct Answer {
+    /// The result.
+    pub evaluation: Evaluation,
+    /// Wall time of the evaluation (in the browser's worker: from its first slice to its last).
+    pub elapsed: Duration,
+}
+
+/// A finished job, as the worker gives it.
+pub struct Reply {
+    /// Job id.
+    pub id: u64,
+    /// Result.
+    pub result: Result<Answer, SolveFailure>,
+}
+
+/// Keeps a pipeline per mode between jobs (trial, posture).
 #[derive(Default)]
 pub struct SolveCore {
     pipelines: [Option<Pipeline>; 2],
-    model: Option<(Subject, AlphaCForm, Arc<Model>, ModelBones)>,
 }
 
 impl SolveCore {
@@ -116,9 +141,10 @@ impl SolveCore {
     }
 
     /// Evaluate a job's scenario, re-using cached stages where the pipeline allows; its
-    /// progress counts the solved frames and can cancel the evaluation.
-    pub fn solve(&mut self, job: &Job) -> Result<Solved, SolveFailure> {
-        let started = Instant::now();
+    /// progress counts the solved frames and can cancel the evaluation, or pause it after a
+    /// budget of frames ([`Progress::set_budget`]: [`PipelineError::Paused`]; solving the same
+    /// job again goes on where it paused).
+    pub fn solve(&mut self, job: &Job) -> Result<Evaluation, SolveFailure> {
         let (scenario, progress) = (&job.scenario, &job.progress);
         let mut trial = scenario.trial()?;
         if let (MotionSource::File { .. }, Some(m)) = (&trial.source, &job.motion) {
@@ -154,60 +180,62 @@ impl SolveCore {
         };
         p.set_solve_options(scenario.solve_options());
         p.progress = progress.clone();
-        let evaluation = match p.evaluate() {
-            Ok(e) => e,
-            // The finished stages stay valid for the next job.
-            Err(e @ PipelineError::Cancelled) => return Err(e.into()),
+        match p.evaluate() {
+            Ok(e) => Ok(e),
+            // The finished stages (and a paused stage's frames) stay valid for the next job.
+            Err(e @ (PipelineError::Cancelled | PipelineError::Paused)) => Err(e.into()),
             Err(e) => {
                 // Leave no half-updated pipeline behind.
                 *slot = None;
-                return Err(e.into());
+                Err(e.into())
             }
-        };
-        let fetched = job.bone_meshes.as_ref();
-        let (model, (bones, anatomical)) = match &mut self.model {
-            Some((s, a, m, b)) if *s == trial.subject && *a == trial.alpha_c => {
+        }
+    }
+}
+
+/// The models results are shown with, one per subject and rhythm form, with their bone meshes,
+/// kept where answers are taken ([`Solver::poll`]).
+#[derive(Default)]
+struct ModelCache {
+    model: Option<(Subject, AlphaCForm, Arc<Model>, ModelBones)>,
+}
+
+impl ModelCache {
+    /// The model of `trial`'s subject and rhythm, with its procedural meshes and (from the
+    /// embedded asset, or from `fetched`) its anatomical ones.
+    fn model_for(
+        &mut self,
+        trial: &Trial,
+        fetched: Option<&FetchedBones>,
+    ) -> Result<(Arc<Model>, ModelBones), SolveFailure> {
+        if let Some((s, a, m, b)) = &mut self.model {
+            if *s == trial.subject && *a == trial.alpha_c {
                 // Meshes that arrived since the model was built.
                 if let (None, Some(f)) = (&b.1, fetched) {
                     b.1 = Some(f.meshes_for(m));
                 }
-                (m.clone(), b.clone())
+                return Ok((m.clone(), b.clone()));
             }
-            _ => {
-                let asset = ModelAsset::default_asset()?;
-                let scale = trial.subject.scale_factor(&asset);
-                let mut m = Model::new(asset, scale);
-                m.rhythm = Box::new(DickersonRhythm {
-                    alpha_c: trial.alpha_c,
-                });
-                let m = Arc::new(m);
-                let anatomical = match fetched {
-                    Some(f) => Some(f.meshes_for(&m)),
-                    None => anatomical_meshes(&m),
-                };
-                let bones = (Arc::new(BoneMeshes::procedural(&m)), anatomical);
-                self.model = Some((
-                    trial.subject.clone(),
-                    trial.alpha_c,
-                    m.clone(),
-                    bones.clone(),
-                ));
-                (m, bones)
-            }
+        }
+        let asset = ModelAsset::default_asset()?;
+        let scale = trial.subject.scale_factor(&asset);
+        let mut m = Model::new(asset, scale);
+        m.rhythm = Box::new(DickersonRhythm {
+            alpha_c: trial.alpha_c,
+        });
+        let m = Arc::new(m);
+        let anatomical = match fetched {
+            Some(f) => Some(f.meshes_for(&m)),
+            None => anatomical_meshes(&m),
         };
-        let hold = scenario
-            .is_posture()
-            .then(|| StaticHoldReport::new(&trial, &evaluation).map(Arc::new))
-            .flatten();
-        Ok(Solved {
-            scenario: scenario.clone(),
-            hold,
-            evaluation: Arc::new(evaluation),
-            model,
-            bones,
-            anatomical,
-            elapsed: started.elapsed(),
-        })
+        let bones = (Arc::new(BoneMeshes::procedural(&m)), anatomical);
+        self.model = Some((
+            trial.subject.clone(),
+            trial.alpha_c,
+            m.clone(),
+            bones.clone(),
+        ));
+        Ok((m, bones))
     }
 }
 
@@ -226,7 +254,7 @@ fn anatomical_meshes(m: &Model) -> Option<Arc<BoneMeshes>> {
     }
 }
 
-/// A finished job.
+/// A finished job, ready to show.
 pub struct Done {
     /// Job id.
     pub id: u64,
@@ -236,31 +264,42 @@ pub struct Done {
 
 /// The worker's job: a [`SolveCore`] kept between jobs; a cancelled job is skipped, and a job
 /// cancelled while it ran gives no answer (a newer job is queued).
-fn solve_job() -> impl FnMut(Job) -> Option<Done> {
+fn solve_job() -> impl FnMut(Job) -> Option<Reply> {
     let mut core = SolveCore::new();
     move |job: Job| {
         if job.progress.is_cancelled() {
             return None;
         }
-        let result = core.solve(&job);
-        (!job.progress.is_cancelled()).then_some(Done { id: job.id, result })
+        let started = Instant::now();
+        let result = core.solve(&job).map(|evaluation| Answer {
+            evaluation,
+            elapsed: started.elapsed(),
+        });
+        (!job.progress.is_cancelled()).then_some(Reply { id: job.id, result })
     }
 }
 
-/// The background solver: requests go to the platform's [`Worker`]; only the newest request's
-/// answer is taken.
+/// The background solver: requests go to the platform's [`Worker`] (on the desktop a thread;
+/// in the browser a Web Worker, [`super::solver_worker::SolveService`]); only the newest request's answer is taken,
+/// and it is shown with the model of its subject ([`ModelCache`]).
 pub struct Solver {
-    worker: Worker<Job, Done>,
+    worker: Worker<Job, Reply>,
     /// Motion files read in memory (the browser's picker: no file system): a scenario naming
     /// one of these paths solves the motion read from it.
     memory_files: Vec<(PathBuf, Motion)>,
     next_id: u64,
     /// The job whose result is awaited (None: idle).
     pub pending: Option<(u64, Instant)>,
+    /// The scenario of the awaited job.
+    requested: Option<Scenario>,
     /// Progress of the awaited job.
     progress: Option<Progress>,
-    /// Anatomical bone meshes that arrived after the start, sent with every job.
+    /// Anatomical bone meshes that arrived after the start.
     bone_meshes: Option<FetchedBones>,
+    /// The models answers are shown with.
+    models: ModelCache,
+    /// Solving switched off ([`Solver::switch_off`]).
+    off: bool,
 }
 
 impl Default for Solver {
@@ -273,17 +312,21 @@ impl Solver {
     /// Start the worker.
     pub fn new() -> Self {
         Self {
-            worker: Worker::new(solve_job()),
+            worker: Worker::remote(SOLVER_WORKER_SCRIPT, solve_job()),
             memory_files: Vec::new(),
             next_id: 0,
             pending: None,
+            requested: None,
             progress: None,
             bone_meshes: None,
+            models: ModelCache::default(),
+            off: false,
         }
     }
 
     /// Ask for a scenario to be solved; any earlier request is superseded, and a solve in
-    /// flight is cancelled at its next frame.
+    /// flight is cancelled at its next frame (in the browser's worker: after its current
+    /// slice).
     pub fn request(&mut self, scenario: Scenario) -> u64 {
         self.next_id += 1;
         let id = self.next_id;
@@ -298,15 +341,28 @@ impl Solver {
                 .find(|(p, _)| p == f)
                 .map(|(_, m)| m.clone())
         });
+        if self.off {
+            return id;
+        }
+        self.requested = Some(scenario.clone());
         self.worker.send(Job {
             id,
             scenario,
             motion,
             progress,
-            bone_meshes: self.bone_meshes.clone(),
         });
         self.pending = Some((id, Instant::now()));
         id
+    }
+
+    /// Switch solving off: later requests are dropped, nothing is solved (the browser's
+    /// `?solve=off`, which measures the page without its solves; `src/web.rs`).
+    pub fn switch_off(&mut self) {
+        self.off = true;
+        self.pending = None;
+        if let Some(p) = self.progress.take() {
+            p.cancel();
+        }
     }
 
     /// (frames solved, frames to solve) of the awaited job; None when idle or before its
@@ -322,13 +378,13 @@ impl Solver {
     /// The newest finished result, if the awaited job is done (stale results are dropped).
     pub fn poll(&mut self) -> Option<Done> {
         let mut latest = None;
-        while let Some(d) = self.worker.try_recv() {
-            if self.pending.is_some_and(|(p, _)| p == d.id) {
+        while let Some(r) = self.worker.try_recv() {
+            if self.pending.is_some_and(|(p, _)| p == r.id) {
                 self.pending = None;
-                latest = Some(d);
+                latest = Some(r);
             }
         }
-        latest
+        latest.map(|r| self.finish(r))
     }
 
     /// Wait (up to `timeout`) for the awaited job (tests and exports).
@@ -340,9 +396,9 @@ impl Solver {
                 return None;
             }
             match self.worker.recv_timeout(left) {
-                Some(d) if d.id == id => {
+                Some(r) if r.id == id => {
                     self.pending = None;
-                    return Some(d);
+                    return Some(self.finish(r));
                 }
                 Some(_) => {}
                 None => return None,
@@ -351,8 +407,36 @@ impl Solver {
         None
     }
 
-    /// Anatomical bone meshes that arrived after the start: every later job's model gets its
-    /// meshes from them. No job is requested.
+    /// The awaited job's answer, ready to show: with the model of its subject, its bone meshes
+    /// and, in posture mode, the forces of the posture held still.
+    fn finish(&mut self, reply: Reply) -> Done {
+        let scenario = self.requested.take().unwrap_or_default();
+        let result = reply.result.and_then(|answer| {
+            let trial = scenario.trial()?;
+            let (model, (bones, anatomical)) =
+                self.models.model_for(&trial, self.bone_meshes.as_ref())?;
+            let hold = scenario
+                .is_posture()
+                .then(|| StaticHoldReport::new(&trial, &answer.evaluation).map(Arc::new))
+                .flatten();
+            Ok(Solved {
+                scenario,
+                evaluation: Arc::new(answer.evaluation),
+                model,
+                bones,
+                anatomical,
+                elapsed: answer.elapsed,
+                hold,
+            })
+        });
+        Done {
+            id: reply.id,
+            result,
+        }
+    }
+
+    /// Anatomical bone meshes that arrived after the start: every later answer's model gets
+    /// its meshes from them. No job is requested.
     pub fn set_bone_meshes(&mut self, asset: Arc<BoneMeshAsset>) {
         self.bone_meshes = Some(FetchedBones {
             asset,
@@ -361,7 +445,7 @@ impl Solver {
     }
 
     /// The anatomical meshes of `m` from the meshes that arrived after the start (None before
-    /// they did), built once per model: the solver's cache adopts them with the next job.
+    /// they did), built once per model: the model cache adopts them with the next answer.
     pub fn anatomical_for(&mut self, m: &Arc<Model>) -> Option<Arc<BoneMeshes>> {
         let bones = self.bone_meshes.as_mut()?;
         if let Some((_, meshes)) = bones.built.iter().find(|(b, _)| Arc::ptr_eq(b, m)) {
@@ -383,62 +467,54 @@ impl Solver {
     }
 }
 
+/// The script of the browser's solver worker, beside the module (`web/build.sh` copies
+/// `web/solver-worker.js` into `pkg/`).
+pub const SOLVER_WORKER_SCRIPT: &str = "solver-worker.js";
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::model::bone_mesh::DEFAULT_BONE_MESHES;
     use crate::scenario::Mode;
 
-    fn job(scenario: &Scenario, bone_meshes: Option<FetchedBones>) -> Job {
-        Job {
-            id: 1,
-            scenario: scenario.clone(),
-            motion: None,
-            progress: Progress::new(),
-            bone_meshes,
-        }
-    }
-
     /// As in the browser: the model is cached before the meshes arrive; then the cached model
     /// adopts the meshes the app built for it, and another subject's model gets its own.
     #[test]
     fn fetched_bone_meshes_reach_the_cached_model_and_later_ones() {
-        let mut core = SolveCore::new();
+        let mut models = ModelCache::default();
         let posture = Scenario {
             mode: Mode::Posture,
             ..Scenario::default()
         };
-        core.solve(&job(&posture, None)).expect("solved");
+        let trial = posture.trial().expect("trial");
+        models.model_for(&trial, None).expect("model");
         // The browser has no embedded meshes: the cached model has none yet.
-        if let Some((.., bones)) = &mut core.model {
+        if let Some((.., bones)) = &mut models.model {
             bones.1 = None;
         }
-        let first = core.solve(&job(&posture, None)).expect("solved");
-        assert!(first.anatomical.is_none());
+        let (first, (_, none)) = models.model_for(&trial, None).expect("model");
+        assert!(none.is_none());
         // The meshes arrive; the app builds them for the model it shows.
         let mut solver = Solver::new();
         solver.set_bone_meshes(Arc::new(
             BoneMeshAsset::decode(DEFAULT_BONE_MESHES).expect("asset"),
         ));
-        let built = solver.anatomical_for(&first.model).expect("meshes");
+        let built = solver.anatomical_for(&first).expect("meshes");
         let fetched = solver.bone_meshes.clone();
-        let again = core.solve(&job(&posture, fetched.clone())).expect("solved");
-        assert!(Arc::ptr_eq(&again.model, &first.model));
-        let adopted = again.anatomical.expect("anatomical meshes");
+        let (again, (_, adopted)) = models.model_for(&trial, fetched.as_ref()).expect("model");
+        assert!(Arc::ptr_eq(&again, &first));
+        let adopted = adopted.expect("anatomical meshes");
         assert!(Arc::ptr_eq(&adopted, &built), "adopted, not built again");
         let other = Scenario {
             subject: Subject::female_mean(),
             ..posture
         };
-        let later = core.solve(&job(&other, fetched)).expect("solved");
-        let meshes = later
-            .anatomical
-            .expect("anatomical meshes for a later model");
+        let (later, (_, meshes)) = models
+            .model_for(&other.trial().expect("trial"), fetched.as_ref())
+            .expect("model");
+        let meshes = meshes.expect("anatomical meshes for a later model");
         assert_eq!(meshes.style, BoneStyle::Anatomical);
         assert!(!Arc::ptr_eq(&meshes, &built));
-        assert!(
-            later.model.scale < first.model.scale,
-            "the other subject's own model"
-        );
+        assert!(later.scale < first.scale, "the other subject's own model");
     }
 }

@@ -39,7 +39,7 @@ pub struct FrameLoads {
 }
 
 /// Orientation and motion of one segment over a trial (one entry per frame).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SegmentMotion {
     /// `lab_from_segment` rotations (columns x, y, z of the segment frame in the lab).
     pub lab_from_segment: Vec<Rot>,
@@ -98,7 +98,7 @@ pub fn summarise_torque(torque_nm: &[f64], times_s: &[f64], strength_nm: f64) ->
 }
 
 /// Everything [`inverse_dynamics`](super::inverse_dynamics) computes for one trial.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct InverseDynamics {
     /// The motion's source, for messages.
     pub source: String,
@@ -117,6 +117,7 @@ pub struct InverseDynamics {
     /// Body segment parameters used.
     pub bsp: BodySegmentParameters,
     /// Which landmark pair gave the hand's ulnar direction: (ulnar, radial), e.g. ("MCP5", "MCP2").
+    #[serde(deserialize_with = "crate::math::static_str::pair")]
     pub hand_axis_landmarks: (&'static str, &'static str),
     /// Hand motion (2-3-1 angles).
     pub hand: SegmentMotion,

@@ -7,7 +7,7 @@
 use crate::math::{deg, Euler321};
 
 /// Clavicle and scapula orientation in the sternum frame (Euler 3, −2, 1).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Girdle {
     /// Clavicle angles.
     pub clavicle: Euler321,

@@ -37,7 +37,7 @@ pub enum Obstacle {
 }
 
 /// What happened to a path segment at its obstacle.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum WrapState {
     /// The element has no wrapping surface.

@@ -48,7 +48,7 @@ pub struct MarkerData {
 }
 
 /// Landmark trajectories in the lab frame \[m\], one sample per frame, no gaps.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Motion {
     /// Where it came from (file path or "synthesized …"), for messages.
     pub source: String,

@@ -37,6 +37,12 @@ pub enum PipelineError {
         "the evaluation was cancelled before every frame was solved (a newer request replaced it)"
     )]
     Cancelled,
+    /// The evaluation used up the frame budget its [`Progress`] was given
+    /// ([`Progress::set_budget`]: the browser's solver worker evaluates in slices, so that it
+    /// can read a newer request between them). What is done so far stays cached, whole solve
+    /// chunks included; evaluating again continues from there.
+    #[error("the evaluation paused after its frame budget; evaluate again to continue")]
+    Paused,
     /// The exertion window holds no frame of the motion.
     #[error("the window {window} s holds no frame of the motion ({first_s} … {last_s} s); give --window inside it")]
     EmptyWindow {

@@ -20,7 +20,7 @@ use crate::solve::{ForceProblem, SolveStatus, SolverKind};
 use super::trial::{MotionSource, Trial};
 
 /// The solved state of one frame (docs/model.md §5.6).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FrameResult {
     /// The 60 unknowns (ordering in [`crate::equilibrium`]).
     pub x: Vec<f64>,
@@ -34,6 +34,7 @@ pub struct FrameResult {
     /// Relative equilibrium residual.
     pub relative_residual: f64,
     /// Equality rows that cannot be met (infeasible frames): (row name, residual).
+    #[serde(deserialize_with = "crate::math::static_str::named")]
     pub infeasible_rows: Vec<(&'static str, f64)>,
     /// The solver whose answer this is (Clarabel also where the fast solver fell back to it).
     pub solver: SolverKind,
@@ -49,7 +50,7 @@ impl FrameResult {
 }
 
 /// Per-trial summaries (docs/model.md §8).
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TrialSummary {
     /// Hand load [kg].
     pub load_kg: f64,
@@ -80,7 +81,7 @@ pub struct TrialSummary {
 }
 
 /// Everything a user reads about one trial.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct Evaluation {
     /// The reach target [m], lab frame (synthesized reaches only).
     pub target_point: Option<Vec3>,

@@ -62,10 +62,19 @@ struct MotionStage {
 
 /// The geometry stage's cache: each frame's geometry and the geometric part of its equilibrium
 /// system.
-#[derive(Debug)]
+#[derive(Debug, Default)]
 struct GeometryStage {
     geometry: Vec<GeometryFrame>,
     systems: Vec<GeometrySystem>,
+}
+
+/// A paused evaluation's unfinished stage ([`PipelineError::Paused`]).
+#[derive(Debug, Default)]
+struct Partial {
+    /// The geometry of the first frames.
+    geometry: Option<GeometryStage>,
+    /// The solved frames of the first chunks (whole chunks only).
+    frames: Vec<FrameResult>,
 }
 
 /// Frames per warm-start chunk ([`Pipeline::warm_start_chunk`]).
@@ -80,6 +89,9 @@ pub struct Pipeline {
     geometry: Option<GeometryStage>,
     dynamics: Option<(InverseDynamics, f64)>,
     solved: Option<Vec<FrameResult>>,
+    /// What a paused evaluation ([`Progress::set_budget`]) has done of the stage it paused in:
+    /// the first frames' geometry, or the first whole chunks of the solve.
+    partial: Partial,
     /// Solver options (default [`SolveOptions::fast`]: the fast solver, warm-started within
     /// each chunk of frames; [`SolverKind::Clarabel`] solves every frame cold).
     pub solve_options: SolveOptions,
@@ -118,6 +130,52 @@ struct ChunkJob<'a> {
 }
 
 impl ChunkJob<'_> {
+    /// Every chunk of the trial's `n` frames after those already in `done` (whole chunks,
+    /// from a paused solve), appended to `done`: in time order, pausing between chunks when
+    /// the progress has a budget; else all at once (in parallel on native targets when
+    /// `parallel`).
+    fn solve_all(
+        &self,
+        n: usize,
+        done: &mut Vec<FrameResult>,
+        parallel: bool,
+    ) -> Result<(), PipelineError> {
+        let chunk = self.chunk;
+        let n_chunks = n.div_ceil(chunk);
+        let first_chunk = done.len() / chunk;
+        done.truncate(first_chunk * chunk);
+        self.progress.start(n, done.len());
+        if self.progress.is_budgeted() {
+            for k in first_chunk..n_chunks {
+                self.progress.check_pause()?;
+                let frames = self.solve(k)?;
+                self.progress.spend(frames.len());
+                done.extend(frames);
+            }
+            return Ok(());
+        }
+        let solve_chunk = |k: usize| self.solve(k);
+        #[cfg(not(target_arch = "wasm32"))]
+        let results: Vec<Result<Vec<FrameResult>, PipelineError>> = if parallel {
+            use rayon::prelude::*;
+            (first_chunk..n_chunks)
+                .into_par_iter()
+                .map(solve_chunk)
+                .collect()
+        } else {
+            (first_chunk..n_chunks).map(solve_chunk).collect()
+        };
+        #[cfg(target_arch = "wasm32")]
+        let results: Vec<Result<Vec<FrameResult>, PipelineError>> = {
+            let _ = parallel;
+            (first_chunk..n_chunks).map(solve_chunk).collect()
+        };
+        for r in results {
+            done.extend(r?);
+        }
+        Ok(())
+    }
+
     /// Chunk `k` of the trial's frames in time order, warm-starting the fast solver
     /// ([`crate::solve::FastSolver`]); the problem buffer and the solver's workspace are reused.
     fn solve(&self, k: usize) -> Result<Vec<FrameResult>, PipelineError> {
@@ -166,6 +224,7 @@ impl Pipeline {
             geometry: None,
             dynamics: None,
             solved: None,
+            partial: Partial::default(),
             solve_options: SolveOptions::fast(),
             parallel: true,
             warm_start_chunk: DEFAULT_WARM_START_CHUNK,
@@ -193,12 +252,24 @@ impl Pipeline {
         &self.trial
     }
 
+    /// Forget the solve stage (and what a paused solve had done).
+    fn drop_solved(&mut self) {
+        self.solved = None;
+        self.partial.frames.clear();
+    }
+
+    /// Forget the geometry stage (and what a paused one had done).
+    fn drop_geometry(&mut self) {
+        self.geometry = None;
+        self.partial.geometry = None;
+    }
+
     /// Change the muscle parameters: only the solve re-runs.
     pub fn set_params(&mut self, params: SystemParameters) -> Result<(), PipelineError> {
         params.validate()?;
         if params != self.trial.params {
             self.trial.params = params;
-            self.solved = None;
+            self.drop_solved();
         }
         Ok(())
     }
@@ -207,7 +278,7 @@ impl Pipeline {
     pub fn set_solve_options(&mut self, options: SolveOptions) {
         if options != self.solve_options {
             self.solve_options = options;
-            self.solved = None;
+            self.drop_solved();
         }
     }
 
@@ -216,7 +287,7 @@ impl Pipeline {
         if load != self.trial.load {
             self.trial.load = load;
             self.dynamics = None;
-            self.solved = None;
+            self.drop_solved();
         }
     }
 
@@ -225,7 +296,7 @@ impl Pipeline {
         if hand_force != self.trial.hand_force {
             self.trial.hand_force = hand_force;
             self.dynamics = None;
-            self.solved = None;
+            self.drop_solved();
         }
     }
 
@@ -234,9 +305,9 @@ impl Pipeline {
         if source != self.trial.source {
             self.trial.source = source;
             self.motion = None;
-            self.geometry = None;
+            self.drop_geometry();
             self.dynamics = None;
-            self.solved = None;
+            self.drop_solved();
         }
     }
 
@@ -248,9 +319,9 @@ impl Pipeline {
             let asset = self.model.asset.clone();
             self.model = Self::model_for(asset, &self.trial);
             self.motion = None;
-            self.geometry = None;
+            self.drop_geometry();
             self.dynamics = None;
-            self.solved = None;
+            self.drop_solved();
         }
         Ok(())
     }
@@ -347,12 +418,16 @@ impl Pipeline {
         let Some(m) = &self.motion else {
             return Ok(());
         };
-        let geometry: Vec<GeometryFrame> = m.postures.iter().map(|p| self.model.frame(p)).collect();
-        let systems = geometry
-            .iter()
-            .map(|g| geometry_system(&self.model, g))
-            .collect();
-        self.geometry = Some(GeometryStage { geometry, systems });
+        // Frame by frame, so that a budgeted evaluation can pause between frames and go on.
+        let stage = self.partial.geometry.get_or_insert_with(GeometryStage::default);
+        for p in &m.postures[stage.geometry.len()..] {
+            self.progress.check_pause()?;
+            let g = self.model.frame(p);
+            stage.systems.push(geometry_system(&self.model, &g));
+            stage.geometry.push(g);
+            self.progress.spend(1);
+        }
+        self.geometry = self.partial.geometry.take();
         Ok(())
     }
 
@@ -454,6 +529,8 @@ impl Pipeline {
             self.progress.start(frames.len(), frames.len());
             return Ok(());
         }
+        // A paused solve goes on after its last whole chunk.
+        let mut done = std::mem::take(&mut self.partial.frames);
         let (Some(MotionStage { postures, .. }), Some((id, _))) = (&self.motion, &self.dynamics)
         else {
             return Ok(());
@@ -465,26 +542,17 @@ impl Pipeline {
             self.geometry.as_ref().map(|g| g.systems.as_slice()),
             0,
         );
-        let n = postures.len();
-        job.progress.start(n, 0);
-        let solve_chunk = |k: usize| job.solve(k);
-        let chunk = job.chunk;
-        let n_chunks = n.div_ceil(chunk);
-        #[cfg(not(target_arch = "wasm32"))]
-        let results: Vec<Result<Vec<FrameResult>, PipelineError>> = if self.parallel {
-            use rayon::prelude::*;
-            (0..n_chunks).into_par_iter().map(solve_chunk).collect()
-        } else {
-            (0..n_chunks).map(solve_chunk).collect()
-        };
-        #[cfg(target_arch = "wasm32")]
-        let results: Vec<Result<Vec<FrameResult>, PipelineError>> =
-            (0..n_chunks).map(solve_chunk).collect();
-        let mut frames = Vec::with_capacity(n);
-        for r in results {
-            frames.extend(r?);
+        let solved = job.solve_all(postures.len(), &mut done, self.parallel);
+        drop(job);
+        match solved {
+            Ok(()) => self.solved = Some(done),
+            // A pause keeps its whole chunks; any other error (or a cancel) keeps nothing.
+            Err(e @ PipelineError::Paused) => {
+                self.partial.frames = done;
+                return Err(e);
+            }
+            Err(e) => return Err(e),
         }
-        self.solved = Some(frames);
         Ok(())
     }
 

@@ -16,6 +16,10 @@ pub struct Progress {
     cancel: Arc<AtomicBool>,
     frames_done: Arc<AtomicUsize>,
     frames_total: Arc<AtomicUsize>,
+    /// Frames (of geometry or solved) an evaluation may do before it pauses; 0: no limit.
+    budget: Arc<AtomicUsize>,
+    /// Frames done since the budget was set.
+    spent: Arc<AtomicUsize>,
 }
 
 impl Progress {
@@ -42,6 +46,43 @@ impl Progress {
             self.frames_done.load(Ordering::Relaxed),
             self.frames_total.load(Ordering::Relaxed),
         )
+    }
+
+    /// Let the evaluation do about `frames` frames of work (a frame's geometry, or a frame
+    /// solved; the solve pauses between its chunks of frames, so it may do up to a chunk
+    /// more) and then return [`PipelineError::Paused`], keeping what it did; `0` removes the
+    /// limit. Counting starts anew with each call. The browser's solver worker evaluates in
+    /// such slices so that it can read newer requests between them.
+    pub fn set_budget(&self, frames: usize) {
+        self.spent.store(0, Ordering::Relaxed);
+        self.budget.store(frames, Ordering::Relaxed);
+    }
+
+    /// Whether a budget is set ([`Progress::set_budget`]).
+    pub fn is_budgeted(&self) -> bool {
+        self.budget.load(Ordering::Relaxed) > 0
+    }
+
+    /// Set (frames solved, frames to solve) as another instance reports them (the browser's
+    /// solver worker runs the evaluation; the page shows its progress).
+    pub fn report(&self, done: usize, total: usize) {
+        self.start(total, done);
+    }
+
+    /// Cancelled, or the budget used up.
+    pub(super) fn check_pause(&self) -> Result<(), PipelineError> {
+        self.check()?;
+        let budget = self.budget.load(Ordering::Relaxed);
+        if budget > 0 && self.spent.load(Ordering::Relaxed) >= budget {
+            Err(PipelineError::Paused)
+        } else {
+            Ok(())
+        }
+    }
+
+    /// `frames` frames of work done (counted against the budget).
+    pub(super) fn spend(&self, frames: usize) {
+        self.spent.fetch_add(frames, Ordering::Relaxed);
     }
 
     pub(super) fn check(&self) -> Result<(), PipelineError> {

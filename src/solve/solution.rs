@@ -7,7 +7,7 @@
 use nalgebra::DVector;
 
 /// The outcome of one solve (Clarabel's statuses are mapped onto these by the adapter).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 pub enum SolveStatus {
     /// Converged to the requested tolerances.
     Solved,

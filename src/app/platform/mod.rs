@@ -15,7 +15,9 @@
 //!   ([`EMBEDS_BONE_MESHES`]); in the browser the bytes of `bones.slbm`, fetched beside the
 //!   module, once they have arrived, or why they did not);
 //! - [`Worker`]: a background job runner — a thread on the desktop; in the browser the same job
-//!   inline, one frame after its request;
+//!   inline, one frame after its request ([`Worker::new`]), or in a Web Worker that runs a
+//!   second instance of the module, fed with the job as bytes ([`Worker::remote`], [`Wire`];
+//!   the solver);
 //! - [`Instant`] (std's clock panics in the browser; web-time is the same API on the page's
 //!   clock), [`run_window`], [`warn`] (a warning for the console: stderr, or the browser's
 //!   console), and the constants [`HAS_FOLDERS`], [`SAVE_VERB`],
@@ -37,6 +39,22 @@ pub use web::{
     run_window, warn, Instant, PlatformState, Worker, EMBEDS_BONE_MESHES, ENVELOPE_LINES_PER_STEP,
     HAS_FOLDERS, MAX_IMAGE_SIDE, SAVED_VERB, SAVE_VERB,
 };
+
+/// A job or an answer as bytes: what crosses to a worker with a memory of its own (the
+/// browser's Web Worker, a second instance of the module; [`Worker::remote`]).
+pub trait Wire: Sized {
+    /// The bytes (a value that cannot be written becomes bytes that read back as its failure).
+    fn to_wire(&self) -> Vec<u8>;
+    /// The value, or why these bytes are not one.
+    fn from_wire(bytes: &[u8]) -> Result<Self, BrowserError>;
+}
+
+/// A job that a worker of its own runs ([`Worker::remote`]): its progress is reported back to
+/// the job's [`Progress`] on this side.
+pub trait RemoteJob: Wire {
+    /// The job's progress and cancel switch.
+    fn progress(&self) -> &crate::pipeline::Progress;
+}
 
 /// How File ▸ Open was answered.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -129,6 +129,17 @@ impl<J: Send + 'static, D: Send + 'static> Worker<J, D> {
         Self { jobs, done }
     }
 
+    /// A worker for jobs that, in the browser, cross to a worker of their own as bytes
+    /// (`script` beside the module there); on the desktop the same thread as
+    /// [`Worker::new`], with the jobs as they are.
+    pub fn remote(_script: &str, run: impl FnMut(J) -> Option<D> + Send + 'static) -> Self
+    where
+        J: super::RemoteJob,
+        D: super::Wire,
+    {
+        Self::new(run)
+    }
+
     /// Queue a job.
     pub fn send(&mut self, job: J) {
         let _ = self.jobs.send(job);

@@ -373,32 +373,203 @@ pub fn run_window(
     ))
 }
 
-/// Runs jobs on the page's only thread: a job runs one frame after its request, so that the
-/// frame before shows "solving…", and not while a slider is still moving (each change
-/// requests anew and so waits another frame). `run` may answer `None` for a job whose answer
-/// is no longer wanted.
+/// Runs jobs: on the page's only thread ([`Worker::new`]), or in a Web Worker with a second
+/// instance of the module ([`Worker::remote`]).
+///
+/// Inline, a job runs one frame after its request, so that the frame before shows "solving…",
+/// and not while a slider is still moving (each change requests anew and so waits another
+/// frame). `run` may answer `None` for a job whose answer is no longer wanted.
+///
+/// Remote, each job goes to the worker as bytes ([`super::Wire`]) at once and its answer comes
+/// back as bytes between frames, the page's thread staying free meanwhile; the worker reports
+/// the job's progress into the job's [`crate::pipeline::Progress`]. Should the worker fail
+/// (its script missing from the server, the module not starting in it), the worker falls back
+/// to running the jobs inline, the job in flight included, with a warning in the console.
 pub struct Worker<J, D> {
     run: Box<dyn FnMut(J) -> Option<D>>,
     /// The job waiting, and whether a frame has been shown since it was queued.
     queued: Option<(J, bool)>,
+    /// The Web Worker, when the jobs run there.
+    remote: Option<Remote<J, D>>,
+}
+
+/// A Web Worker running jobs, and what it has sent back.
+struct Remote<J, D> {
+    worker: web_sys::Worker,
+    inbox: Rc<RefCell<std::collections::VecDeque<Vec<u8>>>>,
+    /// The progress of the job in flight, which the worker's reports update.
+    progress: Rc<RefCell<Option<crate::pipeline::Progress>>>,
+    /// Why the worker stopped, once it has.
+    failed: Rc<RefCell<Option<String>>>,
+    /// The bytes of the job in flight (run inline if the worker fails).
+    in_flight: Option<Vec<u8>>,
+    encode: fn(&J) -> Vec<u8>,
+    decode_job: fn(&[u8]) -> Result<J, BrowserError>,
+    decode: fn(&[u8]) -> Result<D, BrowserError>,
+    progress_of: fn(&J) -> crate::pipeline::Progress,
+    /// The listeners, kept as long as the worker.
+    _listeners: (Closure<dyn FnMut(web_sys::MessageEvent)>, Closure<dyn FnMut(web_sys::Event)>),
+}
+
+impl<J, D> Drop for Remote<J, D> {
+    fn drop(&mut self) {
+        self.worker.terminate();
+    }
+}
+
+impl<J: 'static, D: 'static> Remote<J, D> {
+    /// Start `script` (resolved against the module's URL) as a module worker and hand it this
+    /// module, compiled, so that it instantiates its own copy without fetching or compiling.
+    fn start(script: &str) -> Result<Self, BrowserError>
+    where
+        J: super::RemoteJob,
+        D: super::Wire,
+    {
+        let base = MODULE_URL.with(Clone::clone);
+        let url = web_sys::Url::new_with_base(script, &base)
+            .map_err(|e| format!("cannot resolve {script} against {base}: {}", js_error(&e)))?
+            .href();
+        let options = web_sys::WorkerOptions::new();
+        options.set_type(web_sys::WorkerType::Module);
+        let worker = web_sys::Worker::new_with_options(&url, &options)
+            .map_err(|e| format!("cannot start the worker {url}: {}", js_error(&e)))?;
+        let inbox: Rc<RefCell<std::collections::VecDeque<Vec<u8>>>> = Rc::default();
+        let progress: Rc<RefCell<Option<crate::pipeline::Progress>>> = Rc::default();
+        let failed: Rc<RefCell<Option<String>>> = Rc::default();
+        let on_message = {
+            let (inbox, progress, failed) = (inbox.clone(), progress.clone(), failed.clone());
+            Closure::<dyn FnMut(web_sys::MessageEvent)>::new(move |e: web_sys::MessageEvent| {
+                let data = e.data();
+                let get = |key: &str| js_sys::Reflect::get(&data, &JsValue::from_str(key)).ok();
+                if let Some(bytes) = get("reply").filter(|v| !v.is_undefined()) {
+                    inbox
+                        .borrow_mut()
+                        .push_back(js_sys::Uint8Array::new(&bytes).to_vec());
+                } else if let Some(p) = get("progress").filter(|v| !v.is_undefined()) {
+                    let p = js_sys::Uint32Array::new(&p).to_vec();
+                    if let (Some(job), [done, total]) = (progress.borrow().as_ref(), p[..]) {
+                        job.report(done as usize, total as usize);
+                    }
+                } else if let Some(why) = get("failed").filter(|v| !v.is_undefined()) {
+                    *failed.borrow_mut() =
+                        Some(why.as_string().unwrap_or_else(|| format!("{why:?}")));
+                }
+            })
+        };
+        let on_error = {
+            let (failed, url) = (failed.clone(), url.clone());
+            Closure::<dyn FnMut(web_sys::Event)>::new(move |e: web_sys::Event| {
+                let why = e
+                    .dyn_ref::<web_sys::ErrorEvent>()
+                    .map(|e| e.message())
+                    .filter(|m| !m.is_empty())
+                    .unwrap_or_else(|| format!("{url} did not load"));
+                failed.borrow_mut().get_or_insert(why);
+            })
+        };
+        worker.set_onmessage(Some(on_message.as_ref().unchecked_ref()));
+        worker.set_onerror(Some(on_error.as_ref().unchecked_ref()));
+        let hello = js_sys::Object::new();
+        js_sys::Reflect::set(&hello, &JsValue::from_str("module"), &wasm_bindgen::module())
+            .map_err(|e| js_error(&e))?;
+        worker
+            .post_message(&hello)
+            .map_err(|e| format!("cannot send the module to {url}: {}", js_error(&e)))?;
+        Ok(Self {
+            worker,
+            inbox,
+            progress,
+            failed,
+            in_flight: None,
+            encode: |j: &J| j.to_wire(),
+            decode_job: |b: &[u8]| J::from_wire(b),
+            decode: |b: &[u8]| D::from_wire(b),
+            progress_of: |j: &J| j.progress().clone(),
+            _listeners: (on_message, on_error),
+        })
+    }
+
+    /// Send `bytes` (a job) to the worker.
+    fn post(&self, bytes: &[u8]) -> Result<(), BrowserError> {
+        let buf = js_sys::Uint8Array::from(bytes);
+        let msg = js_sys::Object::new();
+        js_sys::Reflect::set(&msg, &JsValue::from_str("job"), &buf).map_err(|e| js_error(&e))?;
+        let transfer = js_sys::Array::of1(&buf.buffer());
+        self.worker
+            .post_message_with_transfer(&msg, &transfer)
+            .map_err(|e| BrowserError(js_error(&e)))
+    }
 }
 
 impl<J: 'static, D: 'static> Worker<J, D> {
-    /// Nothing queued yet; `run` is kept between jobs.
+    /// Nothing queued yet; `run` is kept between jobs, which run inline.
     pub fn new(run: impl FnMut(J) -> Option<D> + 'static) -> Self {
         Self {
             run: Box::new(run),
             queued: None,
+            remote: None,
         }
     }
 
-    /// Queue a job (replacing any queued one).
+    /// Jobs run in the Web Worker `script` (beside the module), which runs the same service
+    /// in its own instance of the module; `run` runs them inline should the worker fail (or
+    /// not start).
+    pub fn remote(script: &str, run: impl FnMut(J) -> Option<D> + 'static) -> Self
+    where
+        J: super::RemoteJob,
+        D: super::Wire,
+    {
+        let mut w = Self::new(run);
+        match Remote::start(script) {
+            Ok(r) => w.remote = Some(r),
+            Err(e) => warn(&format!("solving on the page's thread: {e}")),
+        }
+        w
+    }
+
+    /// Queue a job (replacing any queued one); a remote worker gets it at once.
     pub fn send(&mut self, job: J) {
+        if let Some(r) = &mut self.remote {
+            let bytes = (r.encode)(&job);
+            *r.progress.borrow_mut() = Some((r.progress_of)(&job));
+            match r.post(&bytes) {
+                Ok(()) => {
+                    r.in_flight = Some(bytes);
+                    return;
+                }
+                Err(e) => {
+                    warn(&format!("the solver worker cannot be reached ({e}); solving on the page's thread"));
+                    self.remote = None;
+                }
+            }
+        }
         self.queued = Some((job, false));
     }
 
-    /// The queued job's answer, on the second call after its request (see [`Worker`]).
+    /// The next answer: from the remote worker as soon as it has sent one; inline, the queued
+    /// job's answer on the second call after its request (see [`Worker`]).
     pub fn try_recv(&mut self) -> Option<D> {
+        if let Some(r) = &mut self.remote {
+            let failed = r.failed.borrow_mut().take();
+            if let Some(why) = failed {
+                // Run the job in flight here instead.
+                warn(&format!("the solver worker stopped ({why}); solving on the page's thread"));
+                let job = r.in_flight.take().map(|b| (r.decode_job)(&b));
+                self.remote = None;
+                if let Some(Ok(job)) = job {
+                    self.queued = Some((job, false));
+                }
+            } else {
+                let bytes = r.inbox.borrow_mut().pop_front()?;
+                return match (r.decode)(&bytes) {
+                    Ok(d) => Some(d),
+                    Err(e) => {
+                        warn(&format!("an answer of the solver worker was unreadable: {e}"));
+                        None
+                    }
+                };
+            }
+        }
         match &mut self.queued {
             Some((_, seen)) if !*seen => {
                 *seen = true;
@@ -409,8 +580,12 @@ impl<J: 'static, D: 'static> Worker<J, D> {
         }
     }
 
-    /// Run the queued job now (tests and exports wait for it).
+    /// Run the queued job now (tests and exports wait for it); from a remote worker, the
+    /// answer if one has arrived (the page cannot block).
     pub fn recv_timeout(&mut self, _timeout: Duration) -> Option<D> {
+        if self.remote.is_some() {
+            return self.try_recv();
+        }
         self.run_queued()
     }
 

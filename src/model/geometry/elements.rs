@@ -53,7 +53,7 @@ pub struct WrapSurface {
 }
 
 /// How the scapula was moved to satisfy the ribcage constraint.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RibcageAdjustment {
     /// Change of the scapular Euler angles [α, β, γ] [rad].
     pub delta: [f64; 3],
@@ -62,7 +62,7 @@ pub struct RibcageAdjustment {
 }
 
 /// lab_from_bone for every bone, indexed by [`Bone::index`].
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct BonePoses {
     /// Poses in [`Bone::ALL`] order.
     pub lab_from: [Pose; 6],

@@ -98,7 +98,7 @@ pub fn wrapped_segment(points: &[PathPoint], bone: Bone) -> Option<usize> {
 }
 
 /// A point of a muscle path in the lab frame and the body it is fixed to.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
 pub struct PathPoint {
     /// Body.
     pub bone: Bone,
@@ -109,7 +109,7 @@ pub struct PathPoint {
 }
 
 /// One element's path in one frame.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct MusclePath {
     /// Appendix F number.
     pub number: usize,
@@ -126,7 +126,7 @@ pub struct MusclePath {
 }
 
 /// The other way of a split path.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct SplitPath {
     /// Share of the tension, 0 < fraction ≤ 0.5.
     pub fraction: f64,
@@ -204,7 +204,7 @@ impl MusclePath {
 }
 
 /// Everything the geometry model computes for one frame.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct GeometryFrame {
     /// Bone poses.
     pub poses: BonePoses,

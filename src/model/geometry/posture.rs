@@ -8,7 +8,7 @@
 use crate::math::{deg, Euler321};
 
 /// Posture from angles (docs/model.md §2.3 "angle-defined manner").
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Posture {
     /// Humerus orientation in the sternum frame, Euler (3, −2, 1) [rad]: α plane of elevation
     /// (0 = abduction in the frontal plane, 90° = forward flexion), β + 90° = elevation,

@@ -58,7 +58,7 @@ impl Default for ReachTiming {
 }
 
 /// Phase of a frame.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Phase {
     /// At home before the reach.
