@@ -3,7 +3,7 @@
 //! where the browser has it, else WebGL2).
 //!
 //! In: the page's canvas id; the scenario from the URL fragment (a shared link, see
-//! [`crate::app::share`]) over the settings eframe keeps in the browser's local storage. Out: the
+//! [`crate::app::share`]) over the settings the app keeps in the browser's local storage (`app::settings_store`). Out: the
 //! app on the canvas; the fragment rewritten as the user edits the scenario; and
 //! `window.shoulderlab_state`, a JSON object the page and its end-to-end test read:
 //! `solved` (solves shown so far), `frames`, `mode` (`trial` or `posture`), `backend` (`WebGPU` or `WebGL2`), `fragment`,
@@ -133,7 +133,7 @@ fn now_ms() -> f64 {
 
 impl WebApp {
     fn new(cc: &eframe::CreationContext<'_>) -> Self {
-        let mut app = ShoulderApp::new(cc);
+        let mut app = ShoulderApp::remembering(cc);
         let backend = match cc
             .wgpu_render_state
             .as_ref()
@@ -198,7 +198,12 @@ impl WebApp {
     }
 
     /// The scenario as edited: written into the URL (without a new history entry).
-    fn update_link(&mut self) {
+    fn update_link(&mut self, ctx: &egui::Context) {
+        // Not while a slider (or anything) is dragged: the browser takes milliseconds to
+        // rewrite the URL, and the link is written once the drag ends.
+        if ctx.input(|i| i.pointer.any_down()) {
+            return;
+        }
         let wanted = scenario_to_fragment(&self.app.settings.scenario);
         // A motion file cannot travel in a link; in posture mode the file is not shown.
         let s = &self.app.settings.scenario;
@@ -292,17 +297,7 @@ impl eframe::App for WebApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         self.follow_link();
         self.app.ui(ui, frame);
-        self.update_link();
+        self.update_link(ui.ctx());
         self.publish();
-    }
-
-    fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        self.app.save(storage);
-    }
-
-    /// Settings reach local storage soon after a change (eframe saves on this interval and when
-    /// the canvas loses focus; its save on closing the page does not fire).
-    fn auto_save_interval(&self) -> std::time::Duration {
-        std::time::Duration::from_secs(2)
     }
 }

@@ -612,9 +612,55 @@ for (const mode of modes) {
 // fresh load of the same link ----
 const DRAG_STEPS = 20;
 const DRAG_STEP_MS = 100;
+// The page's main-thread tasks while `during` runs, from Chromium's trace (category
+// "toplevel": every task the renderer's main thread runs, with its duration; the
+// PerformanceObserver "longtask" entries only show tasks of 50 ms or more, so a drag without
+// any says only "under 50 ms"). Returns the durations [ms] of the tasks of the page's main
+// thread (the CrRendererMain thread that ran the most), and the "longtask" entries.
+async function mainThreadTasks(page, during) {
+  const cdp = await page.context().newCDPSession(page);
+  const events = [];
+  cdp.on("Tracing.dataCollected", (e) => events.push(...e.value));
+  await page.evaluate(() => {
+    window.__long = [];
+    window.__longObserver = new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) window.__long.push(e.duration);
+    });
+    window.__longObserver.observe({ type: "longtask" });
+  });
+  await cdp.send("Tracing.start", {
+    traceConfig: { includedCategories: ["toplevel", "__metadata"] },
+    transferMode: "ReportEvents",
+  });
+  const out = await during();
+  const complete = new Promise((resolve) => cdp.once("Tracing.tracingComplete", resolve));
+  await cdp.send("Tracing.end");
+  await complete;
+  await cdp.detach();
+  const long = await page.evaluate(() => {
+    window.__longObserver.takeRecords().forEach((e) => window.__long.push(e.duration));
+    window.__longObserver.disconnect();
+    return window.__long;
+  });
+  const mains = new Set(events.filter((e) => e.ph === "M" && e.name === "thread_name" && e.args?.name === "CrRendererMain")
+    .map((e) => `${e.pid}:${e.tid}`));
+  const byThread = new Map();
+  for (const e of events) {
+    if (e.ph !== "X" || !/RunTask$/.test(e.name) || typeof e.dur !== "number") continue;
+    const key = `${e.pid}:${e.tid}`;
+    if (!mains.has(key)) continue;
+    if (!byThread.has(key)) byThread.set(key, []);
+    byThread.get(key).push(e.dur / 1000);
+  }
+  let tasks = [];
+  for (const t of byThread.values()) {
+    if (t.reduce((a, b) => a + b, 0) > tasks.reduce((a, b) => a + b, 0)) tasks = t;
+  }
+  return { ...out, tasks, long };
+}
 // Press on the θ slider's handle (θ = 1, the rail's right end), move left in DRAG_STEPS steps
-// over 2 s, release; the longest main-thread task ("longtask", PerformanceObserver) meanwhile,
-// and the solves shown before the release.
+// DRAG_STEP_MS apart (the browser takes longer for each on software rendering), release: the
+// longest main-thread task meanwhile, and the solves shown before the release.
 async function dragTheta(page) {
   const s0 = await state(page);
   const rail = s0.theta_slider;
@@ -623,34 +669,30 @@ async function dragTheta(page) {
   const radius = (rail[3] - rail[1]) / 2;
   const x0 = rail[2] - radius;
   const x1 = rail[0] + 0.45 * (rail[2] - rail[0]);
-  await page.evaluate(() => {
-    window.__long = [];
-    window.__longObserver = new PerformanceObserver((list) => {
-      for (const e of list.getEntries()) window.__long.push(e.duration);
-    });
-    window.__longObserver.observe({ type: "longtask" });
-  });
   await page.mouse.move(x0, y);
   await frames(page, 2);
-  await page.mouse.down();
-  await frames(page, 2);
-  const started = Date.now();
-  const solvedAtPress = (await state(page)).solved;
-  for (let k = 1; k <= DRAG_STEPS; k++) {
-    await page.mouse.move(x0 + ((x1 - x0) * k) / DRAG_STEPS, y);
-    const due = started + k * DRAG_STEP_MS;
-    await page.waitForTimeout(Math.max(0, due - Date.now()));
-  }
-  const during = (await state(page)).solved - solvedAtPress;
-  await page.mouse.up();
-  const dragMs = Date.now() - started;
-  await frames(page, 3);
-  const long = await page.evaluate(() => {
-    window.__longObserver.takeRecords().forEach((e) => window.__long.push(e.duration));
-    window.__longObserver.disconnect();
-    return window.__long;
+  const r = await mainThreadTasks(page, async () => {
+    await page.mouse.down();
+    await frames(page, 2);
+    const started = Date.now();
+    const solvedAtPress = (await state(page)).solved;
+    for (let k = 1; k <= DRAG_STEPS; k++) {
+      await page.mouse.move(x0 + ((x1 - x0) * k) / DRAG_STEPS, y);
+      const due = started + k * DRAG_STEP_MS;
+      await page.waitForTimeout(Math.max(0, due - Date.now()));
+    }
+    const during = (await state(page)).solved - solvedAtPress;
+    await page.mouse.up();
+    const dragMs = Date.now() - started;
+    await frames(page, 3);
+    return { during, dragMs, solvedAtPress };
   });
-  return { longest: long.length ? Math.max(...long) : 0, longTasks: long.length, during, dragMs, solvedAtPress };
+  const sorted = [...r.tasks].sort((a, b) => b - a);
+  return {
+    during: r.during, dragMs: r.dragMs, solvedAtPress: r.solvedAtPress,
+    longest: sorted[0] ?? 0, tasks: r.tasks.length, slowest5: sorted.slice(0, 5).map((x) => +x.toFixed(1)),
+    longtasks: r.long.map((x) => +x.toFixed(0)),
+  };
 }
 if (!only || only.includes("webgpu") || only.includes("drag")) {
   const mode = modes[1];
@@ -676,7 +718,7 @@ if (!only || only.includes("webgpu") || only.includes("drag")) {
     let s = await state(page);
     r.off = off;
     check("θ drag, solving off: nothing is solved", s.solved === 0 && off.during === 0 && s.theta < 1,
-      `θ ${s.theta}, ${s.solved} solves, longest task ${off.longest.toFixed(0)} ms (${off.longTasks} long tasks)`);
+      `θ ${s.theta}, ${s.solved} solves; main-thread tasks: ${off.tasks}, the slowest ${off.slowest5.join(", ")} ms; longtask entries [${off.longtasks}]`);
     // Solving on: the same drag.
     await page.goto(`${base}#${scenario}`);
     s = await waitSolved(page, 0, 240_000);
@@ -691,7 +733,8 @@ if (!only || only.includes("webgpu") || only.includes("drag")) {
     r.final = final;
     check("θ drag: the page's longest task is no longer than with solving off plus 20 ms",
       on.longest <= off.longest + 20,
-      `${on.longest.toFixed(0)} ms (${on.longTasks} long tasks) with the solves, ${off.longest.toFixed(0)} ms (${off.longTasks}) without, drag ${on.dragMs} ms`);
+      `slowest tasks ${on.slowest5.join(", ")} ms (of ${on.tasks}; longtask entries [${on.longtasks}]) with the solves, ` +
+        `${off.slowest5.join(", ")} ms (of ${off.tasks}; [${off.longtasks}]) without; drag ${on.dragMs} ms with, ${off.dragMs} ms without`);
     check("θ drag: at least 5 intermediate results are shown while the slider moves", on.during >= 5,
       `${on.during} results shown during the drag, θ ends at ${final.theta}`);
     await page.screenshot({ path: join(outDir, "webgpu-theta-drag.png") });

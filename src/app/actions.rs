@@ -129,7 +129,11 @@ impl ShoulderApp {
                     self.time_s.clamp(t0, t1)
                 };
                 if let Some(old) = self.current.take() {
-                    self.previous = Some(old);
+                    // The ghost it replaces goes after this frame (freeing a trial's thousands
+                    // of allocations is a few milliseconds in the browser).
+                    if let Some(gone) = self.previous.replace(old) {
+                        platform::drop_later(gone);
+                    }
                 }
                 self.current = Some(solved);
                 self.last_scene = None;

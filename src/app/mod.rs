@@ -34,6 +34,7 @@ pub mod posture;
 pub mod posture_plots;
 pub mod solver;
 pub mod solver_worker;
+pub mod settings_store;
 pub mod state;
 pub mod summary;
 pub mod timeline;
@@ -48,9 +49,6 @@ pub use crate::scenario::{Load, Scenario};
 use crate::scene::{self, Scene};
 pub use solver::{Solved, Solver};
 pub use state::{HandDrag, MuscleSort, Settings};
-
-/// Storage key of the remembered settings.
-const STORAGE_KEY: &str = "shoulderlab-settings";
 
 /// The app's state (public so that tests can drive and inspect it).
 pub struct ShoulderApp {
@@ -113,18 +111,36 @@ pub struct ShoulderApp {
     /// A sentence the status line shows before the next result's (the settings brought into
     /// range at start-up).
     notice: Option<String>,
+    /// Where the settings are remembered (None: nowhere, as in the tests).
+    settings_store: Option<settings_store::SettingsStore>,
 }
 
 impl ShoulderApp {
-    /// The app from eframe's creation context: its fonts ([`fonts`]), remembered settings if any,
-    /// the GPU if eframe has a wgpu render state; the first solve starts at once.
+    /// The app from eframe's creation context with the default settings (the app's tests): its
+    /// fonts ([`fonts`]), the GPU if eframe has a wgpu render state; the first solve starts at
+    /// once. Nothing is remembered.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
         cc.egui_ctx.set_fonts(fonts::definitions());
-        let settings = cc
-            .storage
-            .and_then(|s| eframe::get_value::<Settings>(s, STORAGE_KEY))
-            .unwrap_or_default();
-        Self::with_settings(settings, cc.wgpu_render_state.clone())
+        Self::with_settings(Settings::default(), cc.wgpu_render_state.clone())
+    }
+
+    /// As [`ShoulderApp::new`], from the settings remembered from the last run, which it keeps
+    /// from now on ([`settings_store`]: a file on the desktop, the page's local storage in the
+    /// browser): the desktop app and the page.
+    pub fn remembering(cc: &eframe::CreationContext<'_>) -> Self {
+        cc.egui_ctx.set_fonts(fonts::definitions());
+        let (settings, note, store) = settings_store::SettingsStore::open();
+        let mut app =
+            Self::with_settings(settings.unwrap_or_default(), cc.wgpu_render_state.clone());
+        if let Some(note) = note {
+            app.notice = Some(match app.notice.take() {
+                Some(n) => format!("{note}; {n}"),
+                None => format!("{note}."),
+            });
+            app.status = format!("{} Solving…", app.notice.as_deref().unwrap_or_default());
+        }
+        app.settings_store = Some(store);
+        app
     }
 
     /// The app with given settings and GPU (tests).
@@ -164,6 +180,7 @@ impl ShoulderApp {
             last_frame_time: None,
             platform: platform::PlatformState::new(),
             notice: None,
+            settings_store: None,
         };
         if !notes.is_empty() {
             app.notice = Some(format!("{}.", notes.join("; ")));
@@ -202,10 +219,15 @@ impl eframe::App for ShoulderApp {
         self.handle_keys(&ctx);
         self.advance_playback(&ctx);
         self.ui_all(ui);
+        if let Some(store) = &mut self.settings_store {
+            store.keep(&self.settings, &ctx);
+        }
     }
 
-    fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        eframe::set_value(storage, STORAGE_KEY, &self.settings);
+    fn on_exit(&mut self) {
+        if let Some(store) = &mut self.settings_store {
+            store.flush(&self.settings);
+        }
     }
 }
 
@@ -214,6 +236,6 @@ pub fn run_native() -> Result<(), platform::WindowError> {
     platform::run_window(
         "ShoulderLab",
         [1500.0, 900.0],
-        Box::new(|cc| Box::new(ShoulderApp::new(cc))),
+        Box::new(|cc| Box::new(ShoulderApp::remembering(cc))),
     )
 }

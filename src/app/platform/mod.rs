@@ -18,6 +18,11 @@
 //!   inline, one frame after its request ([`Worker::new`]), or in a Web Worker that runs a
 //!   second instance of the module, fed with the job as bytes ([`Worker::remote`], [`Wire`];
 //!   the solver);
+//! - [`drop_later`]: a value freed after the current frame (in the browser in a task of its
+//!   own, at once on the desktop);
+//! - the remembered settings ([`load_settings`], [`save_settings`], [`set_settings_aside`]):
+//!   a file in the user's config folder on the desktop, the page's local storage in the
+//!   browser;
 //! - [`Instant`] (std's clock panics in the browser; web-time is the same API on the page's
 //!   clock), [`run_window`], [`warn`] (a warning for the console: stderr, or the browser's
 //!   console), and the constants [`HAS_FOLDERS`], [`SAVE_VERB`],
@@ -28,7 +33,7 @@
 pub mod native;
 #[cfg(not(target_arch = "wasm32"))]
 pub use native::{
-    run_window, warn, Instant, PlatformState, Worker, EMBEDS_BONE_MESHES, ENVELOPE_LINES_PER_STEP,
+    drop_later, load_settings, run_window, save_settings, set_settings_aside, warn, Instant, PlatformState, Worker, EMBEDS_BONE_MESHES, ENVELOPE_LINES_PER_STEP,
     HAS_FOLDERS, MAX_IMAGE_SIDE, SAVED_VERB, SAVE_VERB,
 };
 
@@ -36,7 +41,7 @@ pub use native::{
 pub mod web;
 #[cfg(target_arch = "wasm32")]
 pub use web::{
-    run_window, warn, Instant, PlatformState, Worker, EMBEDS_BONE_MESHES, ENVELOPE_LINES_PER_STEP,
+    drop_later, load_settings, run_window, save_settings, set_settings_aside, warn, Instant, PlatformState, Worker, EMBEDS_BONE_MESHES, ENVELOPE_LINES_PER_STEP,
     HAS_FOLDERS, MAX_IMAGE_SIDE, SAVED_VERB, SAVE_VERB,
 };
 
@@ -54,6 +59,14 @@ pub trait Wire: Sized {
 pub trait RemoteJob: Wire {
     /// The job's progress and cancel switch.
     fn progress(&self) -> &crate::pipeline::Progress;
+}
+
+/// The remembered settings as stored ([`load_settings`]), and where they are (for messages).
+pub struct StoredSettings {
+    /// The text (JSON).
+    pub text: String,
+    /// The file, or the browser's local storage key.
+    pub place: String,
 }
 
 /// How File ▸ Open was answered.

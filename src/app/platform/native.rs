@@ -31,9 +31,65 @@ pub const ENVELOPE_LINES_PER_STEP: usize = usize::MAX;
 /// The anatomical bone meshes are embedded in the program (the solver reads them).
 pub const EMBEDS_BONE_MESHES: bool = true;
 
+/// Free `value` (at once: the desktop frees a result in well under a millisecond).
+pub fn drop_later<T: 'static>(value: T) {
+    drop(value);
+}
+
 /// A warning for the console: stderr.
 pub fn warn(message: &str) {
     eprintln!("shoulderlab: warning: {message}");
+}
+
+/// The file of the remembered settings: `$XDG_CONFIG_HOME/shoulderlab/settings.json`, else
+/// `$HOME/.config/shoulderlab/settings.json`; None without either.
+fn settings_path() -> Option<std::path::PathBuf> {
+    let config = std::env::var_os("XDG_CONFIG_HOME")
+        .map(std::path::PathBuf::from)
+        .filter(|p| p.is_absolute())
+        .or_else(|| {
+            std::env::var_os("HOME")
+                .map(std::path::PathBuf::from)
+                .filter(|p| p.is_absolute())
+                .map(|h| h.join(".config"))
+        })?;
+    Some(config.join("shoulderlab").join("settings.json"))
+}
+
+/// The remembered settings (None: none yet, or no home folder to keep them in).
+pub fn load_settings() -> Result<Option<super::StoredSettings>, String> {
+    let Some(path) = settings_path() else {
+        return Ok(None);
+    };
+    match std::fs::read_to_string(&path) {
+        Ok(text) => Ok(Some(super::StoredSettings {
+            text,
+            place: path.display().to_string(),
+        })),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
+        Err(e) => Err(format!("{}: {e}", path.display())),
+    }
+}
+
+/// Remember the settings (written to a temporary file beside, then renamed over the old ones).
+pub fn save_settings(text: &str) -> Result<(), String> {
+    let path = settings_path().ok_or("neither XDG_CONFIG_HOME nor HOME is set")?;
+    let failed = |e: std::io::Error| format!("{}: {e}", path.display());
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(failed)?;
+    }
+    let tmp = path.with_extension("json.writing");
+    std::fs::write(&tmp, text).map_err(failed)?;
+    std::fs::rename(&tmp, &path).map_err(failed)
+}
+
+/// Keep unreadable remembered settings beside, as `settings.json.unreadable` (the next save
+/// writes new ones); returns where.
+pub fn set_settings_aside(_text: &str) -> Result<String, String> {
+    let path = settings_path().ok_or("neither XDG_CONFIG_HOME nor HOME is set")?;
+    let aside = path.with_extension("json.unreadable");
+    std::fs::rename(&path, &aside).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(aside.display().to_string())
 }
 
 /// The desktop keeps nothing of its own in the app.

@@ -36,6 +36,18 @@ pub const BONE_MESHES_FILE: &str = "bones.slbm";
 /// The bone meshes are not in the wasm: the page fetches them ([`BONE_MESHES_FILE`]).
 pub const EMBEDS_BONE_MESHES: bool = false;
 
+/// Free `value` in a task of its own after this one (a trial's result is thousands of
+/// allocations, a few milliseconds to free in the browser: not within the frame that shows the
+/// next one).
+pub fn drop_later<T: 'static>(value: T) {
+    let mut value = Some(value);
+    let free = Closure::once_into_js(move || drop(value.take()));
+    // Without a timer (no window) the closure, and the value with it, is freed here.
+    if let Some(w) = web_sys::window() {
+        let _ = w.set_timeout_with_callback_and_timeout_and_arguments_0(free.unchecked_ref(), 0);
+    }
+}
+
 /// A warning for the browser's console.
 pub fn warn(message: &str) {
     log::warn!("{message}");
@@ -258,6 +270,56 @@ pub fn download(name: &str, mime: &str, bytes: &[u8]) -> Result<(), BrowserError
     Ok(())
 }
 
+/// The local storage key of the remembered settings (JSON; eframe kept RON under
+/// `shoulderlab-settings` before, which is left alone).
+pub const SETTINGS_KEY: &str = "shoulderlab.settings.json";
+
+/// The page's local storage (through `Reflect`: no web-sys feature needed), or why not.
+fn local_storage() -> Result<JsValue, BrowserError> {
+    let window = web_sys::window().ok_or("no window")?;
+    let storage = js_sys::Reflect::get(&window, &JsValue::from_str("localStorage"))
+        .map_err(|e| format!("no local storage: {}", js_error(&e)))?;
+    if storage.is_null() || storage.is_undefined() {
+        return Err("this page has no local storage".into());
+    }
+    Ok(storage)
+}
+
+/// `storage.method(args…)`.
+fn call_storage(method: &str, args: &[&str]) -> Result<JsValue, BrowserError> {
+    let storage = local_storage()?;
+    let f: js_sys::Function = js_sys::Reflect::get(&storage, &JsValue::from_str(method))
+        .map_err(|e| js_error(&e))?
+        .dyn_into()
+        .map_err(|_| format!("localStorage.{method} is not a function"))?;
+    let args: js_sys::Array = args.iter().map(|a| JsValue::from_str(a)).collect();
+    f.apply(&storage, &args)
+        .map_err(|e| BrowserError(format!("localStorage.{method}: {}", js_error(&e))))
+}
+
+/// The remembered settings (None: none yet).
+pub fn load_settings() -> Result<Option<super::StoredSettings>, String> {
+    let v = call_storage("getItem", &[SETTINGS_KEY]).map_err(|e| e.0)?;
+    Ok(v.as_string().map(|text| super::StoredSettings {
+        text,
+        place: format!("the browser's local storage ({SETTINGS_KEY})"),
+    }))
+}
+
+/// Remember the settings.
+pub fn save_settings(text: &str) -> Result<(), String> {
+    call_storage("setItem", &[SETTINGS_KEY, text])
+        .map(|_| ())
+        .map_err(|e| e.0)
+}
+
+/// Keep unreadable remembered settings under another key; returns which.
+pub fn set_settings_aside(text: &str) -> Result<String, String> {
+    let aside = format!("{SETTINGS_KEY}.unreadable");
+    call_storage("setItem", &[&aside, text]).map_err(|e| e.0)?;
+    Ok(format!("local storage key {aside}"))
+}
+
 /// Exports leave as downloads: no folders, no image sequences.
 pub const HAS_FOLDERS: bool = false;
 /// The menus' verb for saving an export.
@@ -396,7 +458,8 @@ pub struct Worker<J, D> {
 /// A Web Worker running jobs, and what it has sent back.
 struct Remote<J, D> {
     worker: web_sys::Worker,
-    inbox: Rc<RefCell<std::collections::VecDeque<Vec<u8>>>>,
+    /// Answers read (in the message's own task, not in the frame that shows them).
+    inbox: Rc<RefCell<std::collections::VecDeque<D>>>,
     /// The progress of the job in flight, which the worker's reports update.
     progress: Rc<RefCell<Option<crate::pipeline::Progress>>>,
     /// Why the worker stopped, once it has.
@@ -405,7 +468,6 @@ struct Remote<J, D> {
     in_flight: Option<Vec<u8>>,
     encode: fn(&J) -> Vec<u8>,
     decode_job: fn(&[u8]) -> Result<J, BrowserError>,
-    decode: fn(&[u8]) -> Result<D, BrowserError>,
     progress_of: fn(&J) -> crate::pipeline::Progress,
     /// The listeners, kept as long as the worker.
     _listeners: (Closure<dyn FnMut(web_sys::MessageEvent)>, Closure<dyn FnMut(web_sys::Event)>),
@@ -433,7 +495,7 @@ impl<J: 'static, D: 'static> Remote<J, D> {
         options.set_type(web_sys::WorkerType::Module);
         let worker = web_sys::Worker::new_with_options(&url, &options)
             .map_err(|e| format!("cannot start the worker {url}: {}", js_error(&e)))?;
-        let inbox: Rc<RefCell<std::collections::VecDeque<Vec<u8>>>> = Rc::default();
+        let inbox: Rc<RefCell<std::collections::VecDeque<D>>> = Rc::default();
         let progress: Rc<RefCell<Option<crate::pipeline::Progress>>> = Rc::default();
         let failed: Rc<RefCell<Option<String>>> = Rc::default();
         let on_message = {
@@ -442,12 +504,13 @@ impl<J: 'static, D: 'static> Remote<J, D> {
                 let data = e.data();
                 let get = |key: &str| js_sys::Reflect::get(&data, &JsValue::from_str(key)).ok();
                 if let Some(bytes) = get("reply").filter(|v| !v.is_undefined()) {
-                    inbox
-                        .borrow_mut()
-                        .push_back(js_sys::Uint8Array::new(&bytes).to_vec());
+                    match D::from_wire(&js_sys::Uint8Array::new(&bytes).to_vec()) {
+                        Ok(d) => inbox.borrow_mut().push_back(d),
+                        Err(e) => warn(&format!("an answer of the solver worker was unreadable: {e}")),
+                    }
                 } else if let Some(p) = get("progress").filter(|v| !v.is_undefined()) {
                     let p = js_sys::Uint32Array::new(&p).to_vec();
-                    if let (Some(job), [done, total]) = (progress.borrow().as_ref(), p[..]) {
+                    if let (Some(job), &[done, total]) = (progress.borrow().as_ref(), p.as_slice()) {
                         job.report(done as usize, total as usize);
                     }
                 } else if let Some(why) = get("failed").filter(|v| !v.is_undefined()) {
@@ -483,7 +546,6 @@ impl<J: 'static, D: 'static> Remote<J, D> {
             in_flight: None,
             encode: |j: &J| j.to_wire(),
             decode_job: |b: &[u8]| J::from_wire(b),
-            decode: |b: &[u8]| D::from_wire(b),
             progress_of: |j: &J| j.progress().clone(),
             _listeners: (on_message, on_error),
         })
@@ -560,14 +622,7 @@ impl<J: 'static, D: 'static> Worker<J, D> {
                     self.queued = Some((job, false));
                 }
             } else {
-                let bytes = r.inbox.borrow_mut().pop_front()?;
-                return match (r.decode)(&bytes) {
-                    Ok(d) => Some(d),
-                    Err(e) => {
-                        warn(&format!("an answer of the solver worker was unreadable: {e}"));
-                        None
-                    }
-                };
+                return r.inbox.borrow_mut().pop_front();
             }
         }
         match &mut self.queued {
