@@ -178,6 +178,31 @@ fn the_same_frame_renders_to_identical_bytes() {
     assert_eq!(a.pixels, c.pixels);
 }
 
+/// A renderer uploads only the blocks of its buffers that changed since the scene before: after
+/// other scenes (another muscle's colour, another posture) it draws a scene to the same bytes as
+/// a fresh renderer.
+#[test]
+fn a_renderer_that_drew_other_scenes_draws_this_one_as_a_fresh_one() {
+    let (p, e) = scenes::reach("male-mean", 45.0, 35.0, 85.0, 25.0);
+    let (q, f) = scenes::reach("male-mean", 90.0, 20.0, 70.0, 25.0);
+    let mut fresh = offscreen();
+    let want = hold_image(&mut fresh, &p, &e, view(View::Oblique));
+    let mut gpu = offscreen();
+    let other = hold_image(&mut gpu, &q, &f, view(View::Oblique));
+    assert_ne!(other.pixels, want.pixels, "another posture, another picture");
+    hold_image(
+        &mut gpu,
+        &p,
+        &e,
+        SceneOptions {
+            colour_overrides: vec![(22, [1.0, 0.0, 0.0, 1.0])],
+            ..view(View::Oblique)
+        },
+    );
+    let got = hold_image(&mut gpu, &p, &e, view(View::Oblique));
+    assert_eq!(got.pixels, want.pixels);
+}
+
 #[test]
 fn an_image_sequence_has_one_image_per_sample() {
     let dir = std::env::temp_dir().join(format!("shoulderlab-seq-{}", std::process::id()));

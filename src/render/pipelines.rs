@@ -29,12 +29,20 @@ impl Indexed {
     }
 }
 
-/// A GPU buffer of `usage` that grows when a frame needs more.
+/// A GPU buffer of `usage` that grows when a frame needs more, and a copy of what it holds, so
+/// that a new scene uploads only the blocks that changed (a new result changes the muscles'
+/// colours, not the bones: in the browser the upload of the whole scene was several
+/// milliseconds of the frame that shows a new result).
 struct Grow {
     label: &'static str,
     usage: wgpu::BufferUsages,
     buffer: Option<wgpu::Buffer>,
+    /// What the buffer holds (its first bytes).
+    held: Vec<u8>,
 }
+
+/// Bytes compared (and uploaded) together; a multiple of wgpu's copy alignment.
+const UPLOAD_BLOCK: usize = 4096;
 
 impl Grow {
     fn new(label: &'static str, usage: wgpu::BufferUsages) -> Self {
@@ -42,6 +50,7 @@ impl Grow {
             label,
             usage,
             buffer: None,
+            held: Vec::new(),
         }
     }
 
@@ -57,10 +66,36 @@ impl Grow {
                 usage: self.usage | wgpu::BufferUsages::COPY_DST,
                 mapped_at_creation: false,
             }));
+            self.held.clear();
         }
-        if let Some(b) = &self.buffer {
-            queue.write_buffer(b, 0, bytes);
+        let Some(b) = &self.buffer else {
+            return;
+        };
+        // The blocks from the first that differs from what the buffer holds to the last.
+        let differs = |k: usize| {
+            let r = k * UPLOAD_BLOCK..((k + 1) * UPLOAD_BLOCK).min(bytes.len());
+            self.held.get(r.clone()) != Some(&bytes[r])
+        };
+        let blocks = bytes.len().div_ceil(UPLOAD_BLOCK);
+        let Some(first) = (0..blocks).find(|&k| differs(k)) else {
+            return;
+        };
+        let last = (first..blocks).rev().find(|&k| differs(k)).unwrap_or(first);
+        let start = first * UPLOAD_BLOCK;
+        let end = ((last + 1) * UPLOAD_BLOCK).min(bytes.len());
+        // Whole 4-byte words, as write_buffer needs (vertices and indices are; a last partial
+        // word, which these buffers never have, goes padded).
+        let words = end - (end - start) % wgpu::COPY_BUFFER_ALIGNMENT as usize;
+        if words > start {
+            queue.write_buffer(b, start as u64, &bytes[start..words]);
         }
+        if words < end {
+            let mut tail = bytes[words..end].to_vec();
+            tail.resize(wgpu::COPY_BUFFER_ALIGNMENT as usize, 0);
+            queue.write_buffer(b, words as u64, &tail);
+        }
+        self.held.clear();
+        self.held.extend_from_slice(bytes);
     }
 }
 
