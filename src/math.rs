@@ -291,9 +291,7 @@ pub mod static_str {
     }
 
     /// A `(&'static str, &'static str)` field.
-    pub fn pair<'de, D: Deserializer<'de>>(
-        d: D,
-    ) -> Result<(&'static str, &'static str), D::Error> {
+    pub fn pair<'de, D: Deserializer<'de>>(d: D) -> Result<(&'static str, &'static str), D::Error> {
         let (a, b) = <(String, String)>::deserialize(d)?;
         Ok((intern(&a), intern(&b)))
     }

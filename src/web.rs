@@ -27,7 +27,7 @@ use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
 use crate::app::solver_worker::SolveService;
-use crate::app::ShoulderApp;
+use crate::app::{EarlyStart, ShoulderApp};
 use crate::scenario::link::{apply_fragment, scenario_to_fragment};
 
 /// Start the app on the canvas with id `canvas_id`; rejects (with a message for the page) when
@@ -48,11 +48,13 @@ pub async fn start(canvas_id: String) -> Result<(), JsValue> {
         renderer: eframe::Renderer::Wgpu,
         ..Default::default()
     };
+    // The first solve starts now, in the solver's worker, while the browser sets up the GPU.
+    let (early, link_error) = early_start();
     eframe::WebRunner::new()
         .start(
             canvas,
             options,
-            Box::new(|cc| Ok(Box::new(WebApp::new(cc)))),
+            Box::new(move |cc| Ok(Box::new(WebApp::new(cc, early, link_error)))),
         )
         .await
 }
@@ -99,6 +101,41 @@ impl SolverService {
     }
 }
 
+/// The remembered settings with the link's scenario over them (a motion file remembered from an
+/// earlier visit is gone with that page), and its first solve requested; or why the link was
+/// refused (the remembered scenario is solved then).
+fn early_start() -> (EarlyStart, Option<String>) {
+    let mut early = EarlyStart::remembered();
+    let mut scenario = early.settings.scenario.clone();
+    scenario.file = None;
+    let fragment = window_fragment().unwrap_or_default();
+    let link_error = match apply_fragment(&scenario, &fragment) {
+        Ok(s) => {
+            scenario = s;
+            None
+        }
+        Err(e) => Some(e.to_string()),
+    };
+    early.settings.scenario = scenario;
+    if solving_off() {
+        early.switch_off_solving();
+    }
+    early.solve();
+    (early, link_error)
+}
+
+/// `?solve=off` in the page's URL: the page without its solves (the end-to-end test's baseline
+/// for how long the page's own tasks are while a slider moves).
+fn solving_off() -> bool {
+    web_sys::window()
+        .and_then(|w| w.location().search().ok())
+        .is_some_and(|q| {
+            q.trim_start_matches('?')
+                .split('&')
+                .any(|kv| kv == "solve=off")
+        })
+}
+
 /// The app with what only the page has: the link in the URL and the published state.
 struct WebApp {
     app: ShoulderApp,
@@ -132,8 +169,12 @@ fn now_ms() -> f64 {
 }
 
 impl WebApp {
-    fn new(cc: &eframe::CreationContext<'_>) -> Self {
-        let mut app = ShoulderApp::remembering(cc);
+    fn new(
+        cc: &eframe::CreationContext<'_>,
+        early: EarlyStart,
+        link_error: Option<String>,
+    ) -> Self {
+        let mut app = ShoulderApp::from_early(cc, early);
         let backend = match cc
             .wgpu_render_state
             .as_ref()
@@ -146,25 +187,11 @@ impl WebApp {
             },
             None => "none".to_string(),
         };
-        // A motion file remembered from an earlier visit is gone with that page.
-        let mut scenario = app.settings.scenario.clone();
-        scenario.file = None;
-        let fragment = window_fragment().unwrap_or_default();
-        match apply_fragment(&scenario, &fragment) {
-            Ok(s) => scenario = s,
-            Err(e) => app.error = Some(e.to_string()),
+        if link_error.is_some() {
+            app.error = link_error;
         }
-        app.set_scenario(scenario);
-        // `?solve=off`: the page without its solves (the end-to-end test's baseline for how
-        // long the page's own tasks are while a slider moves).
-        let search = web_sys::window()
-            .and_then(|w| w.location().search().ok())
-            .unwrap_or_default();
-        if search
-            .trim_start_matches('?')
-            .split('&')
-            .any(|kv| kv == "solve=off")
-        {
+        let fragment = window_fragment().unwrap_or_default();
+        if solving_off() {
             app.solver.switch_off();
             app.status = "solving is switched off (?solve=off)".into();
         }

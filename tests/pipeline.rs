@@ -312,7 +312,10 @@ fn a_budgeted_evaluation_pauses_goes_on_and_equals_the_whole_one() {
             Ok(e) => break e,
             Err(PipelineError::Paused) => {
                 let (done, total) = p.progress.frames();
-                assert!(done >= last_done, "progress goes on: {done} after {last_done}");
+                assert!(
+                    done >= last_done,
+                    "progress goes on: {done} after {last_done}"
+                );
                 assert!(done % 16 == 0 || done == total, "whole chunks: {done}");
                 last_done = done;
             }

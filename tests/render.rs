@@ -189,7 +189,10 @@ fn a_renderer_that_drew_other_scenes_draws_this_one_as_a_fresh_one() {
     let want = hold_image(&mut fresh, &p, &e, view(View::Oblique));
     let mut gpu = offscreen();
     let other = hold_image(&mut gpu, &q, &f, view(View::Oblique));
-    assert_ne!(other.pixels, want.pixels, "another posture, another picture");
+    assert_ne!(
+        other.pixels, want.pixels,
+        "another posture, another picture"
+    );
     hold_image(
         &mut gpu,
         &p,

@@ -153,7 +153,8 @@ if [ -n "$dist" ]; then
   cat >"$dist/.shoulderlab-dist" <<'NOTE'
 Written by ShoulderLab's web/build.sh --dist. Serve this folder as static files; the host must
 send pkg/shoulderlab_bg.wasm as application/wasm (for streaming instantiation) and
-pkg/shoulderlab.js as text/javascript. The page fetches pkg/bones.slbm (the anatomical bone
+pkg/shoulderlab.js and pkg/solver-worker.js (the solver's Web Worker, a module worker) as
+text/javascript. The page fetches pkg/bones.slbm (the anatomical bone
 meshes, beside the module; any type will do, application/octet-stream is right; without it the
 page shows the procedural bones); pkg/LICENSE-DAS4 is the notice of the meshes they are derived
 from. Share links are fragments (#subject=...) of index.html.

@@ -314,8 +314,9 @@ const localOnly = (context, offsite) =>
     return route.abort();
   });
 
-// The module's size as served (web/build.sh prints it too, before and after wasm-opt): recorded,
-// not checked; the goal of issue 18 (under 7 MB, 2.5 MB gzipped) is not met yet.
+// The module's size as served (web/build.sh prints it too, before and after wasm-opt): under
+// 7 MB (issue 18's goal, checked); its gzipped size is recorded, not checked: issue 18's 2.5 MB
+// is not met yet (2.78 MB by node's zlib at level 9 on 2026-12-24).
 {
   const wasmUrl = new URL("pkg/shoulderlab_bg.wasm", base).href;
   try {
@@ -325,6 +326,8 @@ const localOnly = (context, offsite) =>
     const gzipped = gzipSync(bytes, { level: 9 }).length;
     results.module = { url: wasmUrl, bytes: bytes.length, gzip9_bytes: gzipped };
     console.log(`module: ${wasmUrl} is ${bytes.length} bytes, ${gzipped} bytes gzipped (level 9)`);
+    check("the module is under 7 MB", bytes.length < 7_000_000,
+      `${bytes.length} bytes (${gzipped} gzipped; issue 18 asks under 2.5 MB gzipped, not met yet)`);
   } catch (e) {
     check("the module can be fetched", false, `${wasmUrl}: ${e.message}`);
   }

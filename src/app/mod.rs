@@ -32,9 +32,9 @@ pub mod playback;
 pub mod plots;
 pub mod posture;
 pub mod posture_plots;
+pub mod settings_store;
 pub mod solver;
 pub mod solver_worker;
-pub mod settings_store;
 pub mod state;
 pub mod summary;
 pub mod timeline;
@@ -126,19 +126,24 @@ impl ShoulderApp {
 
     /// As [`ShoulderApp::new`], from the settings remembered from the last run, which it keeps
     /// from now on ([`settings_store`]: a file on the desktop, the page's local storage in the
-    /// browser): the desktop app and the page.
+    /// browser): the desktop app.
     pub fn remembering(cc: &eframe::CreationContext<'_>) -> Self {
+        let mut early = EarlyStart::remembered();
+        early.solve();
+        Self::from_early(cc, early)
+    }
+
+    /// The app from what was done before its window had a GPU ([`EarlyStart`]: the remembered
+    /// settings read and, usually, their first solve requested), which it keeps remembering.
+    pub fn from_early(cc: &eframe::CreationContext<'_>, early: EarlyStart) -> Self {
         cc.egui_ctx.set_fonts(fonts::definitions());
-        let (settings, note, store) = settings_store::SettingsStore::open();
-        let mut app =
-            Self::with_settings(settings.unwrap_or_default(), cc.wgpu_render_state.clone());
-        if let Some(note) = note {
-            app.notice = Some(match app.notice.take() {
-                Some(n) => format!("{note}; {n}"),
-                None => format!("{note}."),
-            });
-            app.status = format!("{} Solving…", app.notice.as_deref().unwrap_or_default());
-        }
+        let EarlyStart {
+            settings,
+            notes,
+            store,
+            solver,
+        } = early;
+        let mut app = Self::assemble(settings, notes, cc.wgpu_render_state.clone(), solver);
         app.settings_store = Some(store);
         app
     }
@@ -148,10 +153,21 @@ impl ShoulderApp {
     /// ([`Settings::checked`]).
     pub fn with_settings(settings: Settings, gpu: Option<egui_wgpu::RenderState>) -> Self {
         let (settings, notes) = settings.checked();
+        Self::assemble(settings, notes, gpu, Solver::new())
+    }
+
+    /// The app with checked settings (and the notes of what the check changed), its GPU and its
+    /// solver; the first solve is requested unless `solver` already awaits this scenario's.
+    fn assemble(
+        settings: Settings,
+        notes: Vec<String>,
+        gpu: Option<egui_wgpu::RenderState>,
+        solver: Solver,
+    ) -> Self {
         let viewport = gpu.as_ref().map(|rs| viewport::Viewport::new(&rs.device));
         let mut app = Self {
             settings,
-            solver: Solver::new(),
+            solver,
             current: None,
             previous: None,
             pinned: None,
@@ -185,8 +201,54 @@ impl ShoulderApp {
         if !notes.is_empty() {
             app.notice = Some(format!("{}.", notes.join("; ")));
         }
-        app.resolve();
+        if app.solver.awaits(&app.settings.scenario) {
+            app.status = match &app.notice {
+                Some(n) => format!("{n} Solving…"),
+                None => "solving…".into(),
+            };
+        } else {
+            app.resolve();
+        }
         app
+    }
+}
+
+/// What the app does before its window has a GPU: read the remembered settings (brought into
+/// the sliders' ranges) and, once the scenario is final, request its first solve, so that the
+/// solve runs while the window (in the browser, WebGPU or WebGL2) is set up.
+pub struct EarlyStart {
+    /// The settings to start from; edit the scenario before [`EarlyStart::solve`].
+    pub settings: Settings,
+    /// Sentences for the status line: what could not be read, what was brought into range.
+    pub notes: Vec<String>,
+    store: settings_store::SettingsStore,
+    solver: Solver,
+}
+
+impl EarlyStart {
+    /// The remembered settings (or the defaults); nothing requested yet.
+    pub fn remembered() -> Self {
+        let (settings, note, store) = settings_store::SettingsStore::open();
+        let (settings, mut notes) = settings.unwrap_or_default().checked();
+        if let Some(note) = note {
+            notes.insert(0, note);
+        }
+        Self {
+            settings,
+            notes,
+            store,
+            solver: Solver::new(),
+        }
+    }
+
+    /// Switch solving off ([`Solver::switch_off`]: the browser's `?solve=off`).
+    pub fn switch_off_solving(&mut self) {
+        self.solver.switch_off();
+    }
+
+    /// Request the solve of the settings' scenario (the app takes its answer).
+    pub fn solve(&mut self) {
+        self.solver.request(self.settings.scenario.clone());
     }
 }
 

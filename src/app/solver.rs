@@ -355,6 +355,12 @@ impl Solver {
         id
     }
 
+    /// Whether the awaited job is the solve of `scenario` (requested before the app was made:
+    /// [`super::EarlyStart`]).
+    pub fn awaits(&self, scenario: &Scenario) -> bool {
+        self.pending.is_some() && self.requested.as_ref() == Some(scenario)
+    }
+
     /// Switch solving off: later requests are dropped, nothing is solved (the browser's
     /// `?solve=off`, which measures the page without its solves; `src/web.rs`).
     pub fn switch_off(&mut self) {

@@ -78,7 +78,9 @@ impl SolveService {
 
     /// (frames solved, frames to solve) of the job in flight; (0, 0) when idle.
     pub fn progress(&self) -> (usize, usize) {
-        self.job.as_ref().map_or((0, 0), |(j, _)| j.progress.frames())
+        self.job
+            .as_ref()
+            .map_or((0, 0), |(j, _)| j.progress.frames())
     }
 
     /// One slice of the job in flight: its answer's bytes when it finished in this slice (or
@@ -190,7 +192,10 @@ mod tests {
         service.submit(&job(2, newer.clone()).to_wire());
         let (reply, _) = run(&mut service);
         assert_eq!(reply.id, 2);
-        assert!(service.step().is_none() && !service.busy(), "nothing for job 1");
+        assert!(
+            service.step().is_none() && !service.busy(),
+            "nothing for job 1"
+        );
         let fresh = SolveCore::new().solve(&job(3, newer)).expect("solves");
         let got = reply.result.expect("solved").evaluation;
         assert_eq!(format!("{got:?}"), format!("{fresh:?}"));
@@ -241,8 +246,7 @@ mod tests {
         };
         let expected = SolveCore::new()
             .solve(&job(1, bad.clone()))
-            .err()
-            .expect("refused")
+            .expect_err("refused")
             .to_string();
         service.submit(&job(5, bad).to_wire());
         let (reply, _) = run(&mut service);

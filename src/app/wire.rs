@@ -20,7 +20,11 @@ use crate::scenario::Scenario;
 fn split_id(bytes: &[u8]) -> Result<(u64, &[u8]), BrowserError> {
     match bytes.split_first_chunk::<8>() {
         Some((id, rest)) => Ok((u64::from_le_bytes(*id), rest)),
-        None => Err(format!("{} bytes are too few for a message of the solver", bytes.len()).into()),
+        None => Err(format!(
+            "{} bytes are too few for a message of the solver",
+            bytes.len()
+        )
+        .into()),
     }
 }
 

@@ -419,7 +419,10 @@ impl Pipeline {
             return Ok(());
         };
         // Frame by frame, so that a budgeted evaluation can pause between frames and go on.
-        let stage = self.partial.geometry.get_or_insert_with(GeometryStage::default);
+        let stage = self
+            .partial
+            .geometry
+            .get_or_insert_with(GeometryStage::default);
         for p in &m.postures[stage.geometry.len()..] {
             self.progress.check_pause()?;
             let g = self.model.frame(p);
@@ -543,7 +546,6 @@ impl Pipeline {
             0,
         );
         let solved = job.solve_all(postures.len(), &mut done, self.parallel);
-        drop(job);
         match solved {
             Ok(()) => self.solved = Some(done),
             // A pause keeps its whole chunks; any other error (or a cancel) keeps nothing.

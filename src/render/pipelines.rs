@@ -8,8 +8,9 @@
 
 use super::gpu_types::{Globals, Lighting, LineVertex, MeshVertex};
 use super::DEPTH_FORMAT;
-use crate::scene::{Scene, Shape};
+use crate::scene::{Mesh, Scene, Shape};
 use std::mem::size_of;
+use std::sync::Arc;
 
 /// Triangles as shared vertices and an index list (each mesh's vertices transformed once, not
 /// once per corner: on a CPU adapter the vertex work is a large part of a frame).
@@ -152,6 +153,69 @@ impl GrowBuffer {
     }
 }
 
+/// A mesh item as baked: which mesh (by address, kept alive by [`Baked::mesh`]), where, in
+/// which colour, lit or not (the bits of each float).
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+struct BakeKey {
+    mesh: usize,
+    world_from_local: [u32; 16],
+    colour: [u32; 4],
+    lit: u32,
+}
+
+impl BakeKey {
+    fn of(mesh: &Arc<Mesh>, world_from_local: glam::Mat4, colour: [f32; 4], lit: f32) -> Self {
+        Self {
+            mesh: Arc::as_ptr(mesh) as usize,
+            world_from_local: world_from_local.to_cols_array().map(f32::to_bits),
+            colour: colour.map(f32::to_bits),
+            lit: lit.to_bits(),
+        }
+    }
+}
+
+/// A mesh's vertices in world space, its triangles (indices from 0) and its centre.
+struct Baked {
+    /// The mesh (so that its address names it while it is kept).
+    _mesh: Arc<Mesh>,
+    vertices: Vec<MeshVertex>,
+    indices: Vec<u32>,
+    centre: glam::Vec3,
+}
+
+impl Baked {
+    fn new(mesh: &Arc<Mesh>, m: glam::Mat4, colour: [f32; 4], lit: f32) -> Self {
+        let n = glam::Mat3::from_mat4(m);
+        let count = mesh.positions.len().min(mesh.normals.len());
+        let mut centre = glam::Vec3::ZERO;
+        let mut vertices = Vec::with_capacity(count);
+        for (p, nn) in mesh.positions.iter().zip(&mesh.normals) {
+            let p = m.transform_point3(glam::Vec3::from(*p));
+            let nn = (n * glam::Vec3::from(*nn)).normalize_or_zero();
+            centre += p;
+            vertices.push(MeshVertex {
+                position: p.to_array(),
+                normal: nn.to_array(),
+                colour,
+                lit,
+            });
+        }
+        // Whole triangles whose corners all exist, as the mesh lists them.
+        let mut indices = Vec::with_capacity(mesh.indices.len());
+        for t in mesh.indices.chunks_exact(3) {
+            if t.iter().all(|&i| (i as usize) < count) {
+                indices.extend_from_slice(t);
+            }
+        }
+        Self {
+            _mesh: mesh.clone(),
+            vertices,
+            indices,
+            centre: centre / count.max(1) as f32,
+        }
+    }
+}
+
 /// The pipelines and per-frame buffers.
 pub struct Renderer {
     background: wgpu::RenderPipeline,
@@ -165,6 +229,8 @@ pub struct Renderer {
     translucent_vb: GrowBuffer,
     line_vb: GrowBuffer,
     through_vb: GrowBuffer,
+    /// The meshes of the last scene, baked into world space.
+    baked: std::collections::HashMap<BakeKey, Baked>,
     /// Colour format drawn into.
     pub format: wgpu::TextureFormat,
     /// MSAA sample count (1 = off).
@@ -360,6 +426,7 @@ impl Renderer {
             translucent_vb: GrowBuffer::new("translucent vertices"),
             line_vb: GrowBuffer::new("line vertices"),
             through_vb: GrowBuffer::new("through vertices"),
+            baked: std::collections::HashMap::new(),
             format,
             sample_count,
             clear: [1.0; 4],
@@ -378,6 +445,8 @@ impl Renderer {
         let cam = &scene.camera;
         let eye = cam.eye();
 
+        let mut before = std::mem::take(&mut self.baked);
+        let mut baked_now = std::collections::HashMap::new();
         let mut opaque = Indexed::default();
         let mut through = Indexed::default();
         let mut lines: Vec<LineVertex> = Vec::new();
@@ -387,8 +456,6 @@ impl Renderer {
             let lit = if item.flags.lit { 1.0 } else { 0.0 };
             match &item.shape {
                 Shape::Mesh(mesh) => {
-                    let m = item.world_from_local;
-                    let n = glam::Mat3::from_mat4(m);
                     let mut own = Indexed::default();
                     let out = if item.flags.translucent {
                         &mut own
@@ -397,32 +464,19 @@ impl Renderer {
                     } else {
                         &mut opaque
                     };
+                    // The same mesh where it was in the scene before (the bones, the room, while
+                    // a new result recolours the muscles) is copied, not transformed again.
+                    let key = BakeKey::of(mesh, item.world_from_local, colour, lit);
+                    let baked = before
+                        .remove(&key)
+                        .unwrap_or_else(|| Baked::new(mesh, item.world_from_local, colour, lit));
                     let base = out.vertices.len() as u32;
-                    let count = mesh.positions.len().min(mesh.normals.len());
-                    let mut centre = glam::Vec3::ZERO;
-                    out.vertices.reserve(count);
-                    for (p, nn) in mesh.positions.iter().zip(&mesh.normals) {
-                        let p = m.transform_point3(glam::Vec3::from(*p));
-                        let nn = (n * glam::Vec3::from(*nn)).normalize_or_zero();
-                        centre += p;
-                        out.vertices.push(MeshVertex {
-                            position: p.to_array(),
-                            normal: nn.to_array(),
-                            colour,
-                            lit,
-                        });
-                    }
-                    // Whole triangles whose corners all exist, as the mesh lists them.
-                    out.indices.reserve(mesh.indices.len());
-                    for t in mesh.indices.chunks_exact(3) {
-                        if t.iter().all(|&i| (i as usize) < count) {
-                            out.indices.extend(t.iter().map(|&i| base + i));
-                        }
-                    }
+                    out.vertices.extend_from_slice(&baked.vertices);
+                    out.indices.extend(baked.indices.iter().map(|&i| base + i));
                     if item.flags.translucent {
-                        let k = count.max(1) as f32;
-                        translucent.push(((centre / k).distance(eye), own));
+                        translucent.push((baked.centre.distance(eye), own));
                     }
+                    baked_now.insert(key, baked);
                 }
                 Shape::Lines(points) => {
                     for p in points.chunks_exact(2).flatten() {
@@ -455,6 +509,7 @@ impl Renderer {
         for (_, t) in translucent {
             sorted.append(t);
         }
+        self.baked = baked_now;
         self.opaque_vb.upload_indexed(device, queue, &opaque);
         self.through_vb.upload_indexed(device, queue, &through);
         self.line_vb.upload(device, queue, &lines);

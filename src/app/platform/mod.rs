@@ -33,16 +33,18 @@
 pub mod native;
 #[cfg(not(target_arch = "wasm32"))]
 pub use native::{
-    drop_later, load_settings, run_window, save_settings, set_settings_aside, warn, Instant, PlatformState, Worker, EMBEDS_BONE_MESHES, ENVELOPE_LINES_PER_STEP,
-    HAS_FOLDERS, MAX_IMAGE_SIDE, SAVED_VERB, SAVE_VERB,
+    drop_later, load_settings, run_window, save_settings, set_settings_aside, warn, Instant,
+    PlatformState, Worker, EMBEDS_BONE_MESHES, ENVELOPE_LINES_PER_STEP, HAS_FOLDERS,
+    MAX_IMAGE_SIDE, SAVED_VERB, SAVE_VERB,
 };
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 #[cfg(target_arch = "wasm32")]
 pub use web::{
-    drop_later, load_settings, run_window, save_settings, set_settings_aside, warn, Instant, PlatformState, Worker, EMBEDS_BONE_MESHES, ENVELOPE_LINES_PER_STEP,
-    HAS_FOLDERS, MAX_IMAGE_SIDE, SAVED_VERB, SAVE_VERB,
+    drop_later, load_settings, run_window, save_settings, set_settings_aside, warn, Instant,
+    PlatformState, Worker, EMBEDS_BONE_MESHES, ENVELOPE_LINES_PER_STEP, HAS_FOLDERS,
+    MAX_IMAGE_SIDE, SAVED_VERB, SAVE_VERB,
 };
 
 /// A job or an answer as bytes: what crosses to a worker with a memory of its own (the

@@ -470,7 +470,10 @@ struct Remote<J, D> {
     decode_job: fn(&[u8]) -> Result<J, BrowserError>,
     progress_of: fn(&J) -> crate::pipeline::Progress,
     /// The listeners, kept as long as the worker.
-    _listeners: (Closure<dyn FnMut(web_sys::MessageEvent)>, Closure<dyn FnMut(web_sys::Event)>),
+    _listeners: (
+        Closure<dyn FnMut(web_sys::MessageEvent)>,
+        Closure<dyn FnMut(web_sys::Event)>,
+    ),
 }
 
 impl<J, D> Drop for Remote<J, D> {
@@ -506,11 +509,14 @@ impl<J: 'static, D: 'static> Remote<J, D> {
                 if let Some(bytes) = get("reply").filter(|v| !v.is_undefined()) {
                     match D::from_wire(&js_sys::Uint8Array::new(&bytes).to_vec()) {
                         Ok(d) => inbox.borrow_mut().push_back(d),
-                        Err(e) => warn(&format!("an answer of the solver worker was unreadable: {e}")),
+                        Err(e) => warn(&format!(
+                            "an answer of the solver worker was unreadable: {e}"
+                        )),
                     }
                 } else if let Some(p) = get("progress").filter(|v| !v.is_undefined()) {
                     let p = js_sys::Uint32Array::new(&p).to_vec();
-                    if let (Some(job), &[done, total]) = (progress.borrow().as_ref(), p.as_slice()) {
+                    if let (Some(job), &[done, total]) = (progress.borrow().as_ref(), p.as_slice())
+                    {
                         job.report(done as usize, total as usize);
                     }
                 } else if let Some(why) = get("failed").filter(|v| !v.is_undefined()) {
@@ -533,8 +539,12 @@ impl<J: 'static, D: 'static> Remote<J, D> {
         worker.set_onmessage(Some(on_message.as_ref().unchecked_ref()));
         worker.set_onerror(Some(on_error.as_ref().unchecked_ref()));
         let hello = js_sys::Object::new();
-        js_sys::Reflect::set(&hello, &JsValue::from_str("module"), &wasm_bindgen::module())
-            .map_err(|e| js_error(&e))?;
+        js_sys::Reflect::set(
+            &hello,
+            &JsValue::from_str("module"),
+            &wasm_bindgen::module(),
+        )
+        .map_err(|e| js_error(&e))?;
         worker
             .post_message(&hello)
             .map_err(|e| format!("cannot send the module to {url}: {}", js_error(&e)))?;
@@ -600,7 +610,9 @@ impl<J: 'static, D: 'static> Worker<J, D> {
                     return;
                 }
                 Err(e) => {
-                    warn(&format!("the solver worker cannot be reached ({e}); solving on the page's thread"));
+                    warn(&format!(
+                        "the solver worker cannot be reached ({e}); solving on the page's thread"
+                    ));
                     self.remote = None;
                 }
             }
@@ -615,7 +627,9 @@ impl<J: 'static, D: 'static> Worker<J, D> {
             let failed = r.failed.borrow_mut().take();
             if let Some(why) = failed {
                 // Run the job in flight here instead.
-                warn(&format!("the solver worker stopped ({why}); solving on the page's thread"));
+                warn(&format!(
+                    "the solver worker stopped ({why}); solving on the page's thread"
+                ));
                 let job = r.in_flight.take().map(|b| (r.decode_job)(&b));
                 self.remote = None;
                 if let Some(Ok(job)) = job {
