@@ -20,7 +20,9 @@ const SAVE_EVERY: Duration = Duration::from_secs(1);
 
 /// What was last written, and since when a change waits.
 pub struct SettingsStore {
-    written: String,
+    /// The settings last written or read (None: none yet), compared after every frame; they are
+    /// serialized only to be written.
+    written: Option<Settings>,
     waiting_since: Option<Instant>,
 }
 
@@ -55,10 +57,7 @@ impl SettingsStore {
                 )),
             ),
         };
-        let written = settings
-            .as_ref()
-            .and_then(|s| serde_json::to_string_pretty(s).ok())
-            .unwrap_or_default();
+        let written = settings.clone();
         (
             settings,
             note,
@@ -72,10 +71,7 @@ impl SettingsStore {
     /// After a frame: write `settings` if they changed and the last write is a second old (else
     /// `ctx` is asked for a frame when it will be).
     pub fn keep(&mut self, settings: &Settings, ctx: &egui::Context) {
-        let Ok(text) = serde_json::to_string_pretty(settings) else {
-            return;
-        };
-        if text == self.written {
+        if self.written.as_ref() == Some(settings) {
             self.waiting_since = None;
             return;
         }
@@ -85,24 +81,25 @@ impl SettingsStore {
             ctx.request_repaint_after(SAVE_EVERY - waited);
             return;
         }
-        self.write(text);
+        self.write(settings);
     }
 
     /// Write `settings` now if they changed (the app is closing).
     pub fn flush(&mut self, settings: &Settings) {
-        if let Ok(text) = serde_json::to_string_pretty(settings) {
-            if text != self.written {
-                self.write(text);
-            }
+        if self.written.as_ref() != Some(settings) {
+            self.write(settings);
         }
     }
 
-    fn write(&mut self, text: String) {
-        if let Err(e) = platform::save_settings(&text) {
+    fn write(&mut self, settings: &Settings) {
+        let saved = serde_json::to_string_pretty(settings)
+            .map_err(|e| e.to_string())
+            .and_then(|text| platform::save_settings(&text));
+        if let Err(e) = saved {
             platform::warn(&format!("the settings could not be remembered: {e}"));
         }
         // Not retried at every frame when the place cannot be written.
-        self.written = text;
+        self.written = Some(settings.clone());
         self.waiting_since = None;
     }
 }

@@ -30,7 +30,7 @@ use crate::export::static_hold::StaticHoldReport;
 use crate::model::asset::{AssetError, ModelAsset};
 use crate::model::bone_mesh::BoneMeshAsset;
 use crate::model::geometry::Model;
-use crate::model::rhythm::{AlphaCForm, DickersonRhythm};
+use crate::model::rhythm::AlphaCForm;
 use crate::model::subject::Subject;
 use crate::motion::Motion;
 use crate::pipeline::{Evaluation, MotionSource, Pipeline, PipelineError, Progress, Trial};
@@ -89,9 +89,8 @@ pub struct Job {
 }
 
 /// Anatomical bone meshes that arrived after the start (the browser fetches them beside its
-/// module): the asset, for every later model, and the meshes the app already built from it
-/// for the models it shows.
-#[derive(Clone)]
+/// module): the asset, for every later model, and the meshes built from it for the models the
+/// app shows (each built once).
 pub struct FetchedBones {
     /// The decoded asset.
     pub asset: Arc<BoneMeshAsset>,
@@ -100,12 +99,18 @@ pub struct FetchedBones {
 }
 
 impl FetchedBones {
-    /// The anatomical meshes of `m`: the ones already built for it, or new ones.
-    pub fn meshes_for(&self, m: &Arc<Model>) -> Arc<BoneMeshes> {
-        match self.built.iter().find(|(b, _)| Arc::ptr_eq(b, m)) {
-            Some((_, meshes)) => meshes.clone(),
-            None => Arc::new(BoneMeshes::anatomical(m, &self.asset)),
+    /// The anatomical meshes of `m`: the ones already built for it, or new ones, kept for the
+    /// models of the results the app keeps (shown, ghost, pinned) at most.
+    pub fn meshes_for(&mut self, m: &Arc<Model>) -> Arc<BoneMeshes> {
+        if let Some((_, meshes)) = self.built.iter().find(|(b, _)| Arc::ptr_eq(b, m)) {
+            return meshes.clone();
         }
+        let meshes = Arc::new(BoneMeshes::anatomical(m, &self.asset));
+        if self.built.len() >= 3 {
+            self.built.remove(0);
+        }
+        self.built.push((m.clone(), meshes.clone()));
+        meshes
     }
 }
 
@@ -206,7 +211,7 @@ impl ModelCache {
     fn model_for(
         &mut self,
         trial: &Trial,
-        fetched: Option<&FetchedBones>,
+        mut fetched: Option<&mut FetchedBones>,
     ) -> Result<(Arc<Model>, ModelBones), SolveFailure> {
         if let Some((s, a, m, b)) = &mut self.model {
             if *s == trial.subject && *a == trial.alpha_c {
@@ -217,14 +222,8 @@ impl ModelCache {
                 return Ok((m.clone(), b.clone()));
             }
         }
-        let asset = ModelAsset::default_asset()?;
-        let scale = trial.subject.scale_factor(&asset);
-        let mut m = Model::new(asset, scale);
-        m.rhythm = Box::new(DickersonRhythm {
-            alpha_c: trial.alpha_c,
-        });
-        let m = Arc::new(m);
-        let anatomical = match fetched {
+        let m = Arc::new(Pipeline::model_for(ModelAsset::default_asset()?, trial));
+        let anatomical = match fetched.as_deref_mut() {
             Some(f) => Some(f.meshes_for(&m)),
             None => anatomical_meshes(&m),
         };
@@ -420,7 +419,7 @@ impl Solver {
         let result = reply.result.and_then(|answer| {
             let trial = scenario.trial()?;
             let (model, (bones, anatomical)) =
-                self.models.model_for(&trial, self.bone_meshes.as_ref())?;
+                self.models.model_for(&trial, self.bone_meshes.as_mut())?;
             let hold = scenario
                 .is_posture()
                 .then(|| StaticHoldReport::new(&trial, &answer.evaluation).map(Arc::new))
@@ -453,17 +452,7 @@ impl Solver {
     /// The anatomical meshes of `m` from the meshes that arrived after the start (None before
     /// they did), built once per model: the model cache adopts them with the next answer.
     pub fn anatomical_for(&mut self, m: &Arc<Model>) -> Option<Arc<BoneMeshes>> {
-        let bones = self.bone_meshes.as_mut()?;
-        if let Some((_, meshes)) = bones.built.iter().find(|(b, _)| Arc::ptr_eq(b, m)) {
-            return Some(meshes.clone());
-        }
-        let meshes = Arc::new(BoneMeshes::anatomical(m, &bones.asset));
-        // The models of the results the app keeps (shown, ghost, pinned) at most.
-        if bones.built.len() >= 3 {
-            bones.built.remove(0);
-        }
-        bones.built.push((m.clone(), meshes.clone()));
-        Some(meshes)
+        Some(self.bone_meshes.as_mut()?.meshes_for(m))
     }
 
     /// Keep a motion read in memory, so that scenarios naming `path` solve it.
@@ -506,8 +495,9 @@ mod tests {
             BoneMeshAsset::decode(DEFAULT_BONE_MESHES).expect("asset"),
         ));
         let built = solver.anatomical_for(&first).expect("meshes");
-        let fetched = solver.bone_meshes.clone();
-        let (again, (_, adopted)) = models.model_for(&trial, fetched.as_ref()).expect("model");
+        let (again, (_, adopted)) = models
+            .model_for(&trial, solver.bone_meshes.as_mut())
+            .expect("model");
         assert!(Arc::ptr_eq(&again, &first));
         let adopted = adopted.expect("anatomical meshes");
         assert!(Arc::ptr_eq(&adopted, &built), "adopted, not built again");
@@ -516,7 +506,7 @@ mod tests {
             ..posture
         };
         let (later, (_, meshes)) = models
-            .model_for(&other.trial().expect("trial"), fetched.as_ref())
+            .model_for(&other.trial().expect("trial"), solver.bone_meshes.as_mut())
             .expect("model");
         let meshes = meshes.expect("anatomical meshes for a later model");
         assert_eq!(meshes.style, BoneStyle::Anatomical);

@@ -233,7 +233,8 @@ impl Pipeline {
         })
     }
 
-    fn model_for(asset: ModelAsset, trial: &Trial) -> Model {
+    /// The model of `trial`'s subject (scaled) and rhythm form, from `asset`.
+    pub fn model_for(asset: ModelAsset, trial: &Trial) -> Model {
         let scale = trial.subject.scale_factor(&asset);
         let mut model = Model::new(asset, scale);
         model.rhythm = Box::new(DickersonRhythm {
@@ -549,11 +550,12 @@ impl Pipeline {
         match solved {
             Ok(()) => self.solved = Some(done),
             // A pause keeps its whole chunks; any other error (or a cancel) keeps nothing.
-            Err(e @ PipelineError::Paused) => {
-                self.partial.frames = done;
+            Err(e) => {
+                if matches!(e, PipelineError::Paused) {
+                    self.partial.frames = done;
+                }
                 return Err(e);
             }
-            Err(e) => return Err(e),
         }
         Ok(())
     }

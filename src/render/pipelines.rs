@@ -95,8 +95,9 @@ impl Grow {
             tail.resize(wgpu::COPY_BUFFER_ALIGNMENT as usize, 0);
             queue.write_buffer(b, words as u64, &tail);
         }
-        self.held.clear();
-        self.held.extend_from_slice(bytes);
+        // What lies before `start` is held already.
+        self.held.truncate(start);
+        self.held.extend_from_slice(&bytes[start..]);
     }
 }
 
