@@ -211,7 +211,7 @@ impl ModelCache {
     fn model_for(
         &mut self,
         trial: &Trial,
-        mut fetched: Option<&mut FetchedBones>,
+        fetched: Option<&mut FetchedBones>,
     ) -> Result<(Arc<Model>, ModelBones), SolveFailure> {
         if let Some((s, a, m, b)) = &mut self.model {
             if *s == trial.subject && *a == trial.alpha_c {
@@ -223,7 +223,7 @@ impl ModelCache {
             }
         }
         let m = Arc::new(Pipeline::model_for(ModelAsset::default_asset()?, trial));
-        let anatomical = match fetched.as_deref_mut() {
+        let anatomical = match fetched {
             Some(f) => Some(f.meshes_for(&m)),
             None => anatomical_meshes(&m),
         };
