@@ -3,7 +3,8 @@
 //! selected; state checks for the slider, the cursor, infeasible settings and a malformed
 //! motion file; posture mode (its screen, the switch to it and back, the trial's hold, the hand
 //! dragged, an unsolved posture) and the hand force by magnitude and direction; bone meshes
-//! that arrive after the first solve (the browser's fetch).
+//! that arrive after the first solve (the browser's fetch); the fonts draw every character the app
+//! shows (the browser's subset too), and a character none can draw fails the test.
 #![cfg(feature = "gui")]
 
 use std::time::Duration;
@@ -26,6 +27,9 @@ fn harness() -> Harness<'static, ShoulderApp> {
         .wgpu()
         .build_eframe(|cc| {
             let mut app = ShoulderApp::new(cc);
+            // A character no font of the app can draw would show as a box: fail on it instead.
+            cc.egui_ctx
+                .set_missing_glyph_policy(egui::MissingGlyphPolicy::Panic);
             // Solve times vary from run to run; snapshots must not.
             app.show_timings = false;
             app
@@ -770,9 +774,128 @@ fn settings_edited_by_hand_are_brought_into_range_and_the_status_says_so() {
     assert!(app.error.is_none(), "{:?}", app.error);
     assert!(
         app.status
-            .starts_with("the saved stature 2.400 m is outside 1.4–2.1 m: set to 2.100 m; the saved ϑ is not a number: set to"),
+            .starts_with("the saved stature 2.400 m is outside 1.4–2.1 m: set to 2.100 m; the saved θ is not a number: set to"),
         "{}",
         app.status
     );
     assert!(app.status.ends_with("Solved 175 frames"), "{}", app.status);
+}
+
+/// Every character in the string literals the app can show (src/, but for the command line, the
+/// asset derivation, the Markdown description and the unit tests), paired with the file it is in.
+fn characters_the_app_shows() -> Vec<(char, String)> {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let skipped = [
+        "src/cli",
+        "src/main.rs",
+        "src/model/derive",
+        "src/export/describe.rs",
+    ];
+    let mut files = vec![root.join("src")];
+    let mut found = std::collections::BTreeMap::<char, String>::new();
+    while let Some(path) = files.pop() {
+        let rel = path.strip_prefix(root).expect("under the root");
+        let rel = rel.to_string_lossy().replace('\\', "/");
+        if skipped.iter().any(|s| rel.starts_with(s)) {
+            continue;
+        }
+        if path.is_dir() {
+            for entry in std::fs::read_dir(&path).expect("a source folder") {
+                files.push(entry.expect("an entry").path());
+            }
+            continue;
+        }
+        if path.extension().is_none_or(|e| e != "rs") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).expect("a source file");
+        for line in text.lines() {
+            let code = line.trim_start();
+            if code.starts_with("#[cfg(test)]") {
+                break; // the unit tests close the file
+            }
+            if code.starts_with("//") {
+                continue;
+            }
+            // The characters between double quotes (string literals, a `\"` skipped); a trailing
+            // comment after the code is left out.
+            let mut inside = false;
+            let mut escaped = false;
+            let mut previous = ' ';
+            for c in line.chars() {
+                if !inside && c == '/' && previous == '/' {
+                    break;
+                }
+                if inside && !escaped && c == '"' {
+                    inside = false;
+                } else if !inside && c == '"' && previous != '\'' {
+                    inside = true;
+                } else if inside && !c.is_ascii() {
+                    found.entry(c).or_insert_with(|| rel.clone());
+                }
+                escaped = inside && c == '\\' && !escaped;
+                previous = c;
+            }
+        }
+    }
+    found.into_iter().collect()
+}
+
+/// The browser's subset of Ubuntu Light (`assets/fonts/ubuntu-light-web.ttf`, issue 18) draws every
+/// character the app's own text uses, the printable ASCII, Latin-1 and Latin Extended-A, each with
+/// the advance of the desktop's full font (so a line is laid out as on the desktop); and the
+/// desktop's font draws them too (else the app would show egui's replacement box).
+#[test]
+fn the_web_font_draws_every_character_of_the_app_as_the_desktop_font() {
+    use egui::epaint::text::{Fonts, TextOptions};
+    use egui::{FontFamily, FontId};
+    use shoulderlab::app::fonts;
+
+    let shown = characters_the_app_shows();
+    assert!(
+        shown.iter().any(|(c, _)| *c == 'θ') && shown.iter().any(|(c, _)| *c == '°'),
+        "the scan finds the app's θ and °: {shown:?}"
+    );
+    let mut wanted: Vec<(char, String)> = (0x20u32..0x7f)
+        .chain(0xa0..0x180)
+        .filter_map(char::from_u32)
+        .map(|c| (c, "the subset's promise".to_owned()))
+        .collect();
+    wanted.extend(shown);
+
+    let mut desktop = Fonts::new(TextOptions::default(), fonts::definitions());
+    let mut web = Fonts::new(
+        TextOptions::default(),
+        fonts::definitions_with(fonts::WEB_TEXT_FONT),
+    );
+    let mut desktop = desktop.with_pixels_per_point(1.0);
+    let mut web = web.with_pixels_per_point(1.0);
+    let font = FontId::new(14.0, FontFamily::Proportional);
+    let mut missing = Vec::new();
+    for (c, file) in &wanted {
+        if c.is_whitespace() && *c != ' ' && *c != '\u{a0}' {
+            continue; // control-like spaces have no glyph in any font
+        }
+        let (d, w) = (desktop.has_glyph(&font, *c), web.has_glyph(&font, *c));
+        if !d || !w {
+            missing.push(format!(
+                "{c:?} (U+{:04X}, {file}): desktop {d}, web {w}",
+                *c as u32
+            ));
+            continue;
+        }
+        let (dw, ww) = (desktop.glyph_width(&font, *c), web.glyph_width(&font, *c));
+        if dw != ww {
+            missing.push(format!(
+                "{c:?}: advance {dw} on the desktop, {ww} on the web"
+            ));
+        }
+    }
+    assert!(
+        missing.is_empty(),
+        "characters the fonts cannot draw alike:\n{}",
+        missing.join("\n")
+    );
+    // And the subset is smaller: the point of it.
+    assert!(fonts::WEB_TEXT_FONT.len() * 2 < epaint_default_fonts::UBUNTU_LIGHT.len());
 }

@@ -8,19 +8,45 @@
 //! 309 kB, for monospace text. The app shows none (only egui_plot's hover coordinates would, and
 //! the app does not turn them on), so monospace text falls back to Ubuntu Light and the browser
 //! module is that much smaller (issue 18). The font bytes and their tweaks are egui's
-//! (`epaint_default_fonts`, unmodified; Ubuntu Font Licence 1.0 and, for the icons, MIT, as
-//! shipped with egui).
+//! (`epaint_default_fonts`; Ubuntu Font Licence 1.0 and, for the icons, MIT, as shipped with
+//! egui).
+//!
+//! The browser build draws with a subset of Ubuntu Light instead ([`WEB_TEXT_FONT`],
+//! `assets/fonts/ubuntu-light-web.ttf`, derived by `scripts/subset-web-font`, 135 kB against
+//! 362 kB): Latin (Basic, Latin-1, Extended-A), Greek and the punctuation, arrow, mathematical
+//! and shape blocks, hinting and kerning kept, so a kept character is drawn as on the desktop;
+//! Cyrillic, Latin Extended-B and the rest are dropped (a file name in those scripts shows
+//! egui's replacement glyph in the page). tests/app.rs checks that it has every character the
+//! app's own text uses, with the desktop font's advances.
 
 use std::sync::Arc;
 
 use egui::{FontData, FontDefinitions, FontFamily, FontTweak};
 
+/// The browser build's text font: Ubuntu Light's Latin, Greek and symbol blocks (module docs).
+/// Ubuntu Font Licence 1.0 (`assets/fonts/UFL.txt`), renamed as its condition 2c asks.
+pub const WEB_TEXT_FONT: &[u8] = include_bytes!("../../assets/fonts/ubuntu-light-web.ttf");
+
+/// The text font of this build: the whole of Ubuntu Light on the desktop, the subset in the
+/// browser.
+#[cfg(not(target_arch = "wasm32"))]
+const TEXT_FONT: &[u8] = epaint_default_fonts::UBUNTU_LIGHT;
+#[cfg(target_arch = "wasm32")]
+const TEXT_FONT: &[u8] = WEB_TEXT_FONT;
+
 /// Ubuntu Light for both families, egui's icons as the fallback (as in egui's defaults).
 pub fn definitions() -> FontDefinitions {
+    definitions_with(TEXT_FONT)
+}
+
+/// The same definitions with `text_font` (the bytes of a TrueType font) for the text: the
+/// browser's, [`WEB_TEXT_FONT`], in the desktop's tests.
+pub fn definitions_with(text_font: &'static [u8]) -> FontDefinitions {
     let mut defs = FontDefinitions::empty();
+    // Under egui's own name for it, so that egui treats it as its built-in font.
     defs.font_data.insert(
         "Ubuntu-Light".to_owned(),
-        Arc::new(FontData::from_static(epaint_default_fonts::UBUNTU_LIGHT)),
+        Arc::new(FontData::from_static(text_font)),
     );
     // The handful of icons in `egui::special_emojis`, tweaked as egui tweaks them.
     defs.font_data.insert(

@@ -157,7 +157,7 @@ impl Settings {
             STRENGTH_RANGE,
             d.subject.strength_nm,
         );
-        fit("ϑ", &mut sc.theta, THETA_RANGE, d.theta);
+        fit("θ", &mut sc.theta, THETA_RANGE, d.theta);
         let t = &mut sc.target;
         fit(
             "target azimuth",

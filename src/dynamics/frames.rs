@@ -176,7 +176,7 @@ pub(super) fn segment_frames(
                 source,
                 i,
                 "hand",
-                format!("`{radial_name}` → `{ulnar_name}` is parallel to WJC → grip (or the two coincide)"),
+                format!("the line from `{radial_name}` to `{ulnar_name}` is parallel to the one from WJC to the grip (or the two coincide)"),
             )
         })?;
         r_h.push(Rot::from_columns(&[xh, y_h, xh.cross(&y_h)]));

@@ -137,7 +137,7 @@ impl fmt::Display for FitReport {
         )?;
         write_fit(
             f,
-            "(a′) eq 7 form: effort = b·tau_n (dissertation b = 15.0)",
+            "(a') eq 7 form: effort = b·tau_n (dissertation b = 15.0)",
             &self.univariate_origin,
         )?;
         write_fit(f, "(b) eq 8 term set (dissertation r² = 0.70)", &self.eq8)?;

@@ -66,7 +66,7 @@ impl SystemParameters {
             return Err(ParameterError {
                 field: "stability_multiplier".into(),
                 value: t,
-                message: "ϑ must be in (0, 1] (the study used 0.40 … 1.00)",
+                message: "θ must be in (0, 1] (the study used 0.40 … 1.00)",
             });
         }
         if self.bound_scale.len() != N_ELEMENTS || self.disabled.len() != N_ELEMENTS {

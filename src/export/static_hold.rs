@@ -172,7 +172,7 @@ impl StaticHoldReport {
         let _ = writeln!(
             s,
             "\nstatic hold (one frame, static loads): load {} kg, hand force ({fx}, {fy}, {fz}) N, \
-             ϑ = {}",
+             θ = {}",
             crate::math::eng(self.load_kg),
             self.stability_multiplier
         );

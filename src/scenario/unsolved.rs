@@ -168,7 +168,7 @@ fn advice(s: &Trial, load_kg: f64, surface: Surface) -> String {
     let theta = s.params.stability_multiplier;
     if theta < THETA_RANGE.min {
         causes.push(format!(
-            "ϑ = {theta} narrows the stability cone below the study's {}–{} ({}): raise it",
+            "θ = {theta} narrows the stability cone below the study's {}–{} ({}): raise it",
             THETA_RANGE.min,
             THETA_RANGE.max,
             name("--theta", "the stability multiplier θ")

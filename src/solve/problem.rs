@@ -230,7 +230,7 @@ impl ForceProblem {
                 return Err(SolveError::InvalidValue {
                     field: format!("{field}[{k}]"),
                     message: format!(
-                        "weight {w} of unknown {i} must be finite and > 0 (1 / PCSA [cm⁻²])"
+                        "weight {w} of unknown {i} must be finite and > 0 (1 / PCSA [1/cm²])"
                     ),
                 });
             }
