@@ -48,8 +48,11 @@ pub async fn start(canvas_id: String) -> Result<(), JsValue> {
         renderer: eframe::Renderer::Wgpu,
         ..Default::default()
     };
-    // The first solve starts now, in the solver's worker, while the browser sets up the GPU.
+    // The first solve starts now, in the solver's worker, while the browser sets up the GPU:
+    // the page waits until the worker has its messages, which would otherwise wait for the
+    // page's thread to finish that setup (most of a second with WebGL2 on a software GPU).
     let (early, link_error) = early_start();
+    wait_for(|| early.solve_started(), WORKER_START_WAIT_MS).await;
     eframe::WebRunner::new()
         .start(
             canvas,
@@ -57,6 +60,24 @@ pub async fn start(canvas_id: String) -> Result<(), JsValue> {
             Box::new(move |cc| Ok(Box::new(WebApp::new(cc, early, link_error)))),
         )
         .await
+}
+
+/// How long the page waits at most for the solver's worker to start [ms] before it sets up the
+/// GPU anyway (a worker that fails to load says so sooner; the page then solves inline).
+const WORKER_START_WAIT_MS: f64 = 1000.0;
+
+/// Yield to the browser (a 1 ms timer) until `done` holds or `limit_ms` have passed.
+async fn wait_for(done: impl Fn() -> bool, limit_ms: f64) {
+    let Some(window) = web_sys::window() else {
+        return;
+    };
+    let started = js_sys::Date::now();
+    while !done() && js_sys::Date::now() - started < limit_ms {
+        let tick = js_sys::Promise::new(&mut |resolve, _| {
+            let _ = window.set_timeout_with_callback_and_timeout_and_arguments_0(&resolve, 1);
+        });
+        let _ = wasm_bindgen_futures::JsFuture::from(tick).await;
+    }
 }
 
 /// The solver's side of the page's Web Worker (`web/solver-worker.js`, which

@@ -4,7 +4,9 @@
 //
 // Messages in: {module} once (the page's compiled WebAssembly.Module, instantiated here without
 // fetching or compiling again), then {job} (a Uint8Array, src/app/wire.rs) for each request.
-// Out: {progress: Uint32Array [frames solved, frames to solve]} while a job is solved,
+// Out: {started: true} as soon as the module arrives (the page waits for it before it sets up
+// the GPU: until its thread has a moment, the messages it posted wait there, the first job
+// among them), {progress: Uint32Array [frames solved, frames to solve]} while a job is solved,
 // {reply: Uint8Array} when it is done, {failed: message} if the module cannot run here (the
 // page then solves on its own thread).
 //
@@ -55,6 +57,7 @@ tick.port1.onmessage = () => {
 self.onmessage = async (e) => {
   const m = e.data;
   if (m.module !== undefined) {
+    self.postMessage({ started: true });
     try {
       await init({ module_or_path: m.module });
       service = new SolverService();

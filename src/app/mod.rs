@@ -113,6 +113,9 @@ pub struct ShoulderApp {
     notice: Option<String>,
     /// Where the settings are remembered (None: nowhere, as in the tests).
     settings_store: Option<settings_store::SettingsStore>,
+    /// Until when the first frames wait for the first answer (the browser's; None: they do not,
+    /// or no longer).
+    first_answer_by: Option<platform::Instant>,
 }
 
 impl ShoulderApp {
@@ -145,6 +148,7 @@ impl ShoulderApp {
         } = early;
         let mut app = Self::assemble(settings, notes, cc.wgpu_render_state.clone(), solver);
         app.settings_store = Some(store);
+        app.first_answer_by = platform::FIRST_ANSWER_WAIT.map(|d| platform::Instant::now() + d);
         app
     }
 
@@ -197,6 +201,7 @@ impl ShoulderApp {
             platform: platform::PlatformState::new(),
             notice: None,
             settings_store: None,
+            first_answer_by: None,
         };
         if !notes.is_empty() {
             app.notice = Some(format!("{}.", notes.join("; ")));
@@ -250,6 +255,11 @@ impl EarlyStart {
     pub fn solve(&mut self) {
         self.solver.request(self.settings.scenario.clone());
     }
+
+    /// Whether the request has reached the solver ([`Solver::started`]).
+    pub fn solve_started(&self) -> bool {
+        self.solver.started()
+    }
 }
 
 impl eframe::App for ShoulderApp {
@@ -265,6 +275,22 @@ impl eframe::App for ShoulderApp {
         }
         if self.poll_solver() {
             ctx.request_repaint();
+        }
+        // The browser's first frames: small ones until the first answer is read, for a while
+        // ([`platform::FIRST_ANSWER_WAIT`]), so that the first whole frame shows it.
+        if let Some(by) = self.first_answer_by {
+            if self.current.is_none() && self.solving() && platform::Instant::now() < by {
+                let text = match self.solver.progress() {
+                    Some((done, total)) if total > 0 => {
+                        format!("Solving the first trial… ({done} of {total} frames)")
+                    }
+                    _ => "Solving the first trial…".to_owned(),
+                };
+                ui.centered_and_justified(|ui| ui.label(text));
+                ctx.request_repaint_after(Duration::from_millis(10));
+                return;
+            }
+            self.first_answer_by = None;
         }
         if self.solving() {
             ctx.request_repaint_after(Duration::from_millis(30));

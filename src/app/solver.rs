@@ -323,6 +323,12 @@ impl Solver {
         }
     }
 
+    /// Whether the requests sent so far have reached the worker ([`Worker::started`]: in the
+    /// browser, once its Web Worker has answered).
+    pub fn started(&self) -> bool {
+        self.worker.started()
+    }
+
     /// Ask for a scenario to be solved; any earlier request is superseded, and a solve in
     /// flight is cancelled at its next frame (in the browser's worker: after its current
     /// slice).

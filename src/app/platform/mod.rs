@@ -27,15 +27,16 @@
 //!   clock), [`run_window`], [`warn`] (a warning for the console: stderr, or the browser's
 //!   console), and the constants [`HAS_FOLDERS`], [`SAVE_VERB`],
 //!   [`SAVED_VERB`] and [`MAX_IMAGE_SIDE`] that the menus show, and how many lines of the
-//!   reach envelope one worker step takes ([`ENVELOPE_LINES_PER_STEP`]).
+//!   reach envelope one worker step takes ([`ENVELOPE_LINES_PER_STEP`]) and how long the first
+//!   frames wait for the first answer ([`FIRST_ANSWER_WAIT`]).
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod native;
 #[cfg(not(target_arch = "wasm32"))]
 pub use native::{
     drop_later, load_settings, run_window, save_settings, set_settings_aside, warn, Instant,
-    PlatformState, Worker, EMBEDS_BONE_MESHES, ENVELOPE_LINES_PER_STEP, HAS_FOLDERS,
-    MAX_IMAGE_SIDE, SAVED_VERB, SAVE_VERB,
+    PlatformState, Worker, EMBEDS_BONE_MESHES, ENVELOPE_LINES_PER_STEP, FIRST_ANSWER_WAIT,
+    HAS_FOLDERS, MAX_IMAGE_SIDE, SAVED_VERB, SAVE_VERB,
 };
 
 #[cfg(target_arch = "wasm32")]
@@ -43,8 +44,8 @@ pub mod web;
 #[cfg(target_arch = "wasm32")]
 pub use web::{
     drop_later, load_settings, run_window, save_settings, set_settings_aside, warn, Instant,
-    PlatformState, Worker, EMBEDS_BONE_MESHES, ENVELOPE_LINES_PER_STEP, HAS_FOLDERS,
-    MAX_IMAGE_SIDE, SAVED_VERB, SAVE_VERB,
+    PlatformState, Worker, EMBEDS_BONE_MESHES, ENVELOPE_LINES_PER_STEP, FIRST_ANSWER_WAIT,
+    HAS_FOLDERS, MAX_IMAGE_SIDE, SAVED_VERB, SAVE_VERB,
 };
 
 /// A job or an answer as bytes: what crosses to a worker with a memory of its own (the

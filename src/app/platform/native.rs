@@ -27,6 +27,9 @@ pub const MAX_IMAGE_SIDE: u32 = 8192;
 /// Lines of the reach envelope's grid per worker step: all of them (the worker thread spreads
 /// them over the cores).
 pub const ENVELOPE_LINES_PER_STEP: usize = usize::MAX;
+/// How long the app's first frames wait for the first solve: not at all (the answer comes
+/// through a channel the frame reads; the window shows "solving…" meanwhile).
+pub const FIRST_ANSWER_WAIT: Option<std::time::Duration> = None;
 
 /// The anatomical bone meshes are embedded in the program (the solver reads them).
 pub const EMBEDS_BONE_MESHES: bool = true;
@@ -194,6 +197,12 @@ impl<J: Send + 'static, D: Send + 'static> Worker<J, D> {
         D: super::Wire,
     {
         Self::new(run)
+    }
+
+    /// Whether the jobs sent have reached the thread that runs them: always (the browser's
+    /// Web Worker gets them only once the page's thread has a moment).
+    pub fn started(&self) -> bool {
+        true
     }
 
     /// Queue a job.

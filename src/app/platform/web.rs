@@ -331,6 +331,12 @@ pub const MAX_IMAGE_SIDE: u32 = 4096;
 /// Lines of the reach envelope's grid per worker step: two (14 holds at the default grid), so
 /// that a frame is drawn between steps and the page stays responsive.
 pub const ENVELOPE_LINES_PER_STEP: usize = 2;
+/// How long the app's first frames wait for the first solve before they draw the whole
+/// app without it. The worker's answer is a message, which the page reads only between its
+/// frames, and the browser starts a frame before it reads messages that came in during the
+/// long task that set up the GPU: a whole first frame (most of a second with WebGL2 on a
+/// software GPU) would push the answer to the second. Small frames meanwhile let it in.
+pub const FIRST_ANSWER_WAIT: Option<std::time::Duration> = Some(std::time::Duration::from_secs(1));
 
 /// What the browser keeps in the app: the file picker, a PNG export waiting for the GPU and
 /// the fetch of the bone meshes.
@@ -464,6 +470,9 @@ struct Remote<J, D> {
     progress: Rc<RefCell<Option<crate::pipeline::Progress>>>,
     /// Why the worker stopped, once it has.
     failed: Rc<RefCell<Option<String>>>,
+    /// Whether the worker has answered at all (it says `started` when the module arrives, or
+    /// failed to load).
+    heard: Rc<std::cell::Cell<bool>>,
     /// The bytes of the job in flight (run inline if the worker fails).
     in_flight: Option<Vec<u8>>,
     encode: fn(&J) -> Vec<u8>,
@@ -501,9 +510,12 @@ impl<J: 'static, D: 'static> Remote<J, D> {
         let inbox: Rc<RefCell<std::collections::VecDeque<D>>> = Rc::default();
         let progress: Rc<RefCell<Option<crate::pipeline::Progress>>> = Rc::default();
         let failed: Rc<RefCell<Option<String>>> = Rc::default();
+        let heard: Rc<std::cell::Cell<bool>> = Rc::default();
         let on_message = {
             let (inbox, progress, failed) = (inbox.clone(), progress.clone(), failed.clone());
+            let heard = heard.clone();
             Closure::<dyn FnMut(web_sys::MessageEvent)>::new(move |e: web_sys::MessageEvent| {
+                heard.set(true);
                 let data = e.data();
                 let get = |key: &str| js_sys::Reflect::get(&data, &JsValue::from_str(key)).ok();
                 if let Some(bytes) = get("reply").filter(|v| !v.is_undefined()) {
@@ -526,8 +538,9 @@ impl<J: 'static, D: 'static> Remote<J, D> {
             })
         };
         let on_error = {
-            let (failed, url) = (failed.clone(), url.clone());
+            let (failed, url, heard) = (failed.clone(), url.clone(), heard.clone());
             Closure::<dyn FnMut(web_sys::Event)>::new(move |e: web_sys::Event| {
+                heard.set(true);
                 let why = e
                     .dyn_ref::<web_sys::ErrorEvent>()
                     .map(|e| e.message())
@@ -553,6 +566,7 @@ impl<J: 'static, D: 'static> Remote<J, D> {
             inbox,
             progress,
             failed,
+            heard,
             in_flight: None,
             encode: |j: &J| j.to_wire(),
             decode_job: |b: &[u8]| J::from_wire(b),
@@ -597,6 +611,15 @@ impl<J: 'static, D: 'static> Worker<J, D> {
             Err(e) => warn(&format!("solving on the page's thread: {e}")),
         }
         w
+    }
+
+    /// Whether the jobs sent so far have reached where they run: inline at once; a Web Worker
+    /// once it has answered (its first message, `started`, or its failure). Until the page's
+    /// thread has a moment after the worker's script ran, the messages posted to it (the
+    /// module, the first job) wait in the page: `src/web.rs` waits for this before it sets up
+    /// the GPU, a task of most of a second with WebGL2, so that the first solve runs meanwhile.
+    pub fn started(&self) -> bool {
+        self.remote.as_ref().is_none_or(|r| r.heard.get())
     }
 
     /// Queue a job (replacing any queued one); a remote worker gets it at once.
