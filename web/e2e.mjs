@@ -246,9 +246,10 @@ const scenario = "subject=male-mean&az=0&el=35&dist=85&load=25&theta=1";
 
 // A page in a fresh profile, with the scenario's link opened; with `block`, the request for
 // bones.slbm is aborted (the browser then logs "Failed to load resource" for it itself, which
-// is expected). `close(what)` checks that no other console or page error and no request off
-// 127.0.0.1 happened, and closes it.
-async function openPage(mode, { block }) {
+// is expected); with `noWorker`, pkg/solver-worker.js answers 404, as from a static host that
+// was not given it (the browser logs that failure itself, expected too). `close(what)` checks
+// that no other console or page error and no request off 127.0.0.1 happened, and closes it.
+async function openPage(mode, { block, noWorker = false }) {
   const profile = mkdtempSync(join(tmpdir(), `shoulderlab-e2e-${mode.name}-${block ? "blocked" : "timing"}-`));
   const context = await launch(profile, mode);
   const errors = [];
@@ -259,6 +260,8 @@ async function openPage(mode, { block }) {
   const page = context.pages()[0] ?? (await context.newPage());
   page.on("console", (m) => {
     if (m.type() === "error" && block && (isBonesUrl(m.location().url ?? "") || m.text().includes("bones.slbm"))) {
+      blockedLogged.push(m.text());
+    } else if (m.type() === "error" && noWorker && (isWorkerUrl(m.location().url ?? "") || /404/.test(m.text()))) {
       blockedLogged.push(m.text());
     } else if (m.type() === "error") errors.push(`console: ${m.text()}`);
     if (m.type() === "warning") warnings.push(m.text());
@@ -272,13 +275,19 @@ async function openPage(mode, { block }) {
       return route.abort();
     });
   }
+  if (noWorker) {
+    await page.route((u) => isWorkerUrl(u.href), (route) => {
+      asked++;
+      return route.fulfill({ status: 404, contentType: "text/plain", body: "not found" });
+    });
+  }
   await page.goto(`${base}#${scenario}`);
   return {
     page,
     warnings,
     asked: () => asked,
     async close(what) {
-      check(`${what}: no console or page errors${block ? " but the blocked request's" : ""}`, errors.length === 0,
+      check(`${what}: no console or page errors${block || noWorker ? " but the blocked request's" : ""}`, errors.length === 0,
         [...errors.slice(0, 5), ...blockedLogged.slice(0, 1).map((t) => `(expected: ${t})`)].join(" | "));
       check(`${what}: no requests off 127.0.0.1`, offsite.length === 0, offsite.slice(0, 3).join(" "));
       await context.close();
@@ -297,6 +306,7 @@ const median = (xs) => {
 const bonesUrl = new URL("pkg/bones.slbm", base).href;
 const bonesBytes = readFileSync(join(here, "..", "assets", "model", "bones.slbm")).length;
 const isBonesUrl = (u) => u.split(/[?#]/)[0].endsWith("/bones.slbm");
+const isWorkerUrl = (u) => u.split(/[?#]/)[0].endsWith("/solver-worker.js");
 const launch = (profile, mode) =>
   chromium.launchPersistentContext(profile, {
     executablePath: "/usr/bin/chromium",
@@ -370,6 +380,26 @@ for (const mode of modes) {
       check(`${mode.name}: the run with bones.slbm blocked finished`, false, e.message.split("\n")[0]);
     } finally {
       await p.close(`${mode.name}: bones.slbm blocked`);
+    }
+  }
+
+  // 0b. (WebGPU only: the worker is the same on both) pkg/solver-worker.js missing from the
+  // host: the page solves on its own thread, says so in the console, and starts as before (it
+  // waits for the worker at most a second, and a failed load ends the wait at once).
+  if (mode.name === "webgpu") {
+    const p = await openPage(mode, { block: false, noWorker: true });
+    try {
+      const s = await waitSolved(p.page, 0, 240_000);
+      r.no_worker_first_solved_ms = s.first_solved_ms;
+      const warned = p.warnings.find((w) => w.includes("solving on the page's thread"));
+      const failedPage = await p.page.evaluate(() => document.getElementById("loading")?.className === "error");
+      check(`${mode.name}: solver-worker.js missing: solved on the page's thread, with a warning, no error`,
+        p.asked() >= 1 && s.solved >= 1 && s.frames > 0 && s.error === null && warned !== undefined && !failedPage,
+        `asked ${p.asked()}×, shown at ${s.first_solved_ms?.toFixed(0)} ms after navigation, warning "${warned}"`);
+    } catch (e) {
+      check(`${mode.name}: the run with solver-worker.js missing finished`, false, e.message.split("\n")[0]);
+    } finally {
+      await p.close(`${mode.name}: solver-worker.js missing`);
     }
   }
 
