@@ -1,7 +1,8 @@
 //! The model asset: contents, regeneration from ../shared/reference, and refusal of bad assets.
 
 use shoulderlab::model::asset::{
-    snake_case, AssetError, Bone, ModelAsset, DEFAULT_ASSET_TOML, ELEMENT_NAMES,
+    snake_case, AssetError, Bone, ModelAsset, DEFAULT_ASSET_PATH, DEFAULT_ASSET_POSTCARD,
+    DEFAULT_ASSET_POSTCARD_PATH, DEFAULT_ASSET_TOML, ELEMENT_NAMES,
 };
 #[cfg(feature = "derive")]
 use shoulderlab::model::derive::{default_reference_dir, derive_asset};
@@ -116,6 +117,43 @@ fn regenerating_from_reference_reproduces_the_committed_asset() {
         DEFAULT_ASSET_TOML,
         "assets/model/shoulder.toml is stale: run `cargo run --features derive -- derive-asset --force`"
     );
+}
+
+/// The browser build reads the default asset from its binary form: it must be the TOML's
+/// asset, number for number. `UPDATE_ASSETS=1` rewrites it from the TOML.
+#[test]
+fn the_binary_default_asset_is_the_toml_asset() {
+    let from_toml =
+        ModelAsset::from_toml_str(DEFAULT_ASSET_TOML, DEFAULT_ASSET_PATH).expect("valid TOML");
+    let encoded = from_toml.to_postcard();
+    if std::env::var("UPDATE_ASSETS").is_ok_and(|v| v == "1") {
+        let path =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(DEFAULT_ASSET_POSTCARD_PATH);
+        std::fs::write(&path, &encoded).expect("write the binary asset");
+        eprintln!("wrote {} ({} bytes)", path.display(), encoded.len());
+        return;
+    }
+    let decoded = ModelAsset::from_postcard(DEFAULT_ASSET_POSTCARD, DEFAULT_ASSET_POSTCARD_PATH)
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        decoded == from_toml && DEFAULT_ASSET_POSTCARD == encoded.as_slice(),
+        "{DEFAULT_ASSET_POSTCARD_PATH} is not the encoding of {DEFAULT_ASSET_PATH}: rewrite it with \
+         UPDATE_ASSETS=1 cargo test --test asset binary"
+    );
+}
+
+/// A damaged binary asset is refused with its name and what to do, never half read.
+#[test]
+fn a_damaged_binary_asset_is_refused_with_its_name() {
+    let n = DEFAULT_ASSET_POSTCARD.len();
+    for bytes in [&DEFAULT_ASSET_POSTCARD[..n / 2], &[0xff; 16][..], &[][..]] {
+        let e = ModelAsset::from_postcard(bytes, "damaged.postcard").expect_err("refused");
+        let text = e.to_string();
+        assert!(
+            text.starts_with("damaged.postcard: ") && text.contains("UPDATE_ASSETS=1"),
+            "{text}"
+        );
+    }
 }
 
 fn refused(text: &str) -> String {

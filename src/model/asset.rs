@@ -17,6 +17,14 @@ use crate::math::Vec3;
 pub const DEFAULT_ASSET_TOML: &str = include_str!("../../assets/model/shoulder.toml");
 /// The path of the committed default asset, for messages.
 pub const DEFAULT_ASSET_PATH: &str = "assets/model/shoulder.toml";
+/// The same asset in postcard, serde's compact binary form: what the browser build reads, so
+/// that its module carries no TOML parser (about 90 kB of the gzipped module, issue 18). It is
+/// derived from [`DEFAULT_ASSET_TOML`], which stays the source: `derive-asset` writes both, a
+/// test checks that it decodes to the same asset, and `UPDATE_ASSETS=1 cargo test --test asset
+/// binary` rewrites it after a hand edit of the TOML.
+pub const DEFAULT_ASSET_POSTCARD: &[u8] = include_bytes!("../../assets/model/shoulder.postcard");
+/// The path of the binary default asset, for messages.
+pub const DEFAULT_ASSET_POSTCARD_PATH: &str = "assets/model/shoulder.postcard";
 
 /// Number of muscle elements in the model (dissertation Appendix F).
 pub const N_ELEMENTS: usize = 38;
@@ -391,9 +399,13 @@ pub fn snake_case(name: &str) -> String {
 }
 
 impl ModelAsset {
-    /// The compiled-in default asset.
+    /// The compiled-in default asset: parsed from its TOML on the desktop, decoded from its
+    /// binary form in the browser ([`DEFAULT_ASSET_POSTCARD`]); the same asset either way.
     pub fn default_asset() -> Result<Self, AssetError> {
-        Self::from_toml_str(DEFAULT_ASSET_TOML, DEFAULT_ASSET_PATH)
+        #[cfg(not(target_arch = "wasm32"))]
+        return Self::from_toml_str(DEFAULT_ASSET_TOML, DEFAULT_ASSET_PATH);
+        #[cfg(target_arch = "wasm32")]
+        return Self::from_postcard(DEFAULT_ASSET_POSTCARD, DEFAULT_ASSET_POSTCARD_PATH);
     }
 
     /// Read and validate an asset file.
@@ -414,6 +426,25 @@ impl ModelAsset {
         })?;
         asset.validate(file)?;
         Ok(asset)
+    }
+
+    /// Decode and validate the binary form ([`Self::to_postcard`]); `file` names it in messages.
+    pub fn from_postcard(bytes: &[u8], file: &str) -> Result<Self, AssetError> {
+        let asset: ModelAsset = postcard::from_bytes(bytes).map_err(|e| AssetError::Parse {
+            file: file.to_string(),
+            message: format!(
+                "{e}: not the binary form of this version's model asset; rewrite it from the \
+                 TOML (UPDATE_ASSETS=1 cargo test --test asset binary)"
+            ),
+        })?;
+        asset.validate(file)?;
+        Ok(asset)
+    }
+
+    /// The binary form (postcard), which [`Self::from_postcard`] reads.
+    pub fn to_postcard(&self) -> Vec<u8> {
+        // Plain data structs (no maps with non-string keys, no skipped fields) always encode.
+        postcard::to_allocvec(self).unwrap_or_default()
     }
 
     /// Serialise as TOML.
