@@ -73,6 +73,8 @@ impl Default for LandmarkMap {
     }
 }
 
+// The config file's form (read with TOML; not in the browser build, see `from_config_str`).
+#[cfg(not(target_arch = "wasm32"))]
 #[derive(serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 struct ConfigFile {
@@ -80,6 +82,7 @@ struct ConfigFile {
     landmarks: BTreeMap<String, OneOrMany>,
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 #[derive(serde::Deserialize)]
 #[serde(untagged)]
 enum OneOrMany {
@@ -100,6 +103,22 @@ impl LandmarkMap {
     }
 
     /// The defaults with the overrides of TOML text applied; `source` names it in messages.
+    ///
+    /// The browser build has no TOML parser (issue 18: a smaller module; its page opens motion
+    /// files as bytes, with the default names, and never a config file by path), so there it
+    /// refuses the config and says where it is read.
+    #[cfg(target_arch = "wasm32")]
+    pub fn from_config_str(_text: &str, source: &str) -> Result<Self, MotionError> {
+        Err(MotionError::Config {
+            file: source.to_string(),
+            message: "landmark config files are read by the desktop app and the command line, \
+                      not in the browser"
+                .to_string(),
+        })
+    }
+
+    /// The defaults with the overrides of TOML text applied; `source` names it in messages.
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn from_config_str(text: &str, source: &str) -> Result<Self, MotionError> {
         let cfg: ConfigFile = toml::from_str(text).map_err(|e| MotionError::Config {
             file: source.to_string(),
