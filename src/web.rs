@@ -34,7 +34,8 @@ use crate::scenario::link::{apply_fragment, scenario_to_fragment};
 /// the canvas is missing or no GPU context can be made.
 #[wasm_bindgen]
 pub async fn start(canvas_id: String) -> Result<(), JsValue> {
-    // Messages of wgpu and eframe go to the browser console.
+    // Warnings and errors of wgpu and eframe go to the browser console (the levels below are
+    // compiled out of the browser build: `log`'s `max_level_warn` in Cargo.toml).
     eframe::WebLogger::init(log::LevelFilter::Warn).ok();
     let document = web_sys::window()
         .and_then(|w| w.document())

@@ -101,11 +101,13 @@ esac
 echo "web/build.sh: building the wasm ($profile, $(/usr/bin/rustc --version)) into $target_dir"
 # Debian's toolchain first on PATH (not rustup's proxies); RUSTC_BOOTSTRAP for -Zbuild-std.
 # No debug info in the browser build (the release profile keeps line tables for native
-# profiling).
+# profiling). std is built with its `optimize_for_size` feature (smaller sorts, integer
+# formatting and float parsing; 70 kB less gzipped, issue 18), in place of its default
+# features, which are for unwinding and backtraces, neither of which this build has.
 env PATH="/usr/bin:$PATH" RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc RUSTC_BOOTSTRAP=1 \
   CARGO_TARGET_DIR="$target_dir" CARGO_PROFILE_RELEASE_DEBUG=false \
   /usr/bin/cargo rustc --lib "${profile_flag[@]}" --target wasm32-unknown-unknown \
-  -Zbuild-std=std,panic_abort --crate-type cdylib
+  -Zbuild-std=std,panic_abort -Zbuild-std-features=optimize_for_size --crate-type cdylib
 
 wasm="$target_dir/wasm32-unknown-unknown/$profile_dir/shoulderlab.wasm"
 [ -f "$wasm" ] || fail "the build left no $wasm"
