@@ -28,6 +28,7 @@ import { tmpdir } from "node:os";
 import { join, dirname } from "node:path";
 import { fileURLToPath } from "node:url";
 import { gzipSync, inflateSync } from "node:zlib";
+import { spawnSync } from "node:child_process";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const [base, outDir] = process.argv.slice(2);
@@ -328,19 +329,25 @@ const localOnly = (context, offsite) =>
   });
 
 // The module's size as served (web/build.sh prints it too, before and after wasm-opt): under
-// 7 MB (issue 18's goal, checked); its gzipped size is recorded, not checked: issue 18's 2.5 MB
-// is not met yet (2.78 MB by node's zlib at level 9 on 2026-12-24).
+// 7 MB and under 2.5 MB gzipped (issue 18's goals, checked). Gzipped as web/build.sh and the
+// README measure it, with GNU gzip -9; node's zlib at level 9 (recorded too) gives some 15 kB
+// more for the same bytes.
 {
   const wasmUrl = new URL("pkg/shoulderlab_bg.wasm", base).href;
   try {
     const res = await fetch(wasmUrl);
     if (!res.ok) throw new Error(`HTTP ${res.status}`);
     const bytes = Buffer.from(await res.arrayBuffer());
-    const gzipped = gzipSync(bytes, { level: 9 }).length;
-    results.module = { url: wasmUrl, bytes: bytes.length, gzip9_bytes: gzipped };
-    console.log(`module: ${wasmUrl} is ${bytes.length} bytes, ${gzipped} bytes gzipped (level 9)`);
-    check("the module is under 7 MB", bytes.length < 7_000_000,
-      `${bytes.length} bytes (${gzipped} gzipped; issue 18 asks under 2.5 MB gzipped, not met yet)`);
+    const zlib9 = gzipSync(bytes, { level: 9 }).length;
+    const gz = spawnSync("gzip", ["-9", "-c"], { input: bytes, maxBuffer: 64 << 20 });
+    const gzip9 = gz.status === 0 ? gz.stdout.length : null;
+    results.module = { url: wasmUrl, bytes: bytes.length, gzip9_bytes: gzip9, zlib9_bytes: zlib9 };
+    console.log(`module: ${wasmUrl} is ${bytes.length} bytes, ${gzip9} bytes with gzip -9 (${zlib9} with node's zlib at level 9)`);
+    check("the module is under 7 MB", bytes.length < 7_000_000, `${bytes.length} bytes`);
+    check("the module is under 2.5 MB gzipped (gzip -9)", gzip9 !== null && gzip9 < 2_500_000,
+      gzip9 === null
+        ? `gzip did not run (${gz.error ? gz.error.message : `exit ${gz.status}`}): apt-get install -y gzip`
+        : `${gzip9} bytes gzipped`);
   } catch (e) {
     check("the module can be fetched", false, `${wasmUrl}: ${e.message}`);
   }
