@@ -11,9 +11,15 @@
 //!   live view needs) and through `Pipeline::evaluate` (which also copies the cached stages into
 //!   an `Evaluation`), with both solvers.
 //!
-//! Run: `cargo bench --no-default-features --bench pipeline`.
+//! Run: `cargo bench --no-default-features --bench pipeline`; with `SHOULDERLAB_BENCH_CPU=1`
+//! the figures are the process's CPU time (`support/cpu_time.rs`), which a shared machine's load
+//! does not inflate.
 
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::measurement::Measurement;
+use criterion::Criterion;
+
+#[path = "support/cpu_time.rs"]
+mod cpu_time;
 use std::hint::black_box;
 
 use shoulderlab::equilibrium::{assemble_from, empty_problem, geometry_system, ExternalLoads};
@@ -31,7 +37,7 @@ fn default_trial() -> Trial {
     Trial::reach(Subject::male_mean(), target, Load::PercentOfStrength(25.0))
 }
 
-fn bench(c: &mut Criterion) {
+fn bench<M: Measurement + 'static>(c: &mut Criterion<M>, group: &str) {
     let mut p = Pipeline::new(default_trial()).expect("pipeline");
     p.parallel = false;
     let eval = p.evaluate().expect("evaluates");
@@ -41,7 +47,7 @@ fn bench(c: &mut Criterion) {
     let previous = p.system(i - 1).expect("system").expect("frame");
     let fast = SolveOptions::fast();
 
-    let mut g = c.benchmark_group("muscle_forces");
+    let mut g = c.benchmark_group(group);
     g.sample_size(20);
     g.bench_function("clarabel_solve_hold_frame", |b| {
         b.iter(|| solve(black_box(&problem)))
@@ -153,5 +159,6 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
-criterion_main!(benches);
+fn main() {
+    cpu_time::main_with(bench, bench, "muscle_forces");
+}

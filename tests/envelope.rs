@@ -479,3 +479,122 @@ fn percent_capable_falls_as_the_load_grows() {
     // Not everyone holds 12 kg at 85 % of reach with the arm forward.
     assert!(last.0 < 100.0 && last.1 < 100.0, "{last:?}");
 }
+
+/// Percent capable as an envelope measure (docs/model.md §8.1, D76): each posed point's share
+/// is percent capable of its hold posture on its own, the measure the lower sex's, the table's
+/// columns filled; without it asked for, nothing.
+#[test]
+fn percent_capable_on_the_envelope_is_each_points_own() {
+    use shoulderlab::envelope::EnvelopeCache;
+    use shoulderlab::pipeline::{percent_capable, PopulationSpec};
+    let s = Scenario {
+        load: Load::Kg(4.0),
+        ..scenario()
+    };
+    let grid = EnvelopeGrid {
+        azimuth: GridAxis::new(0.0, 90.0, 90.0),
+        elevation: GridAxis::new(0.0, 60.0, 60.0),
+        distance: GridAxis::new(70.0, 100.0, 30.0),
+    };
+    let asset = ModelAsset::default_asset().expect("asset");
+    let template = s.trial().expect("trial");
+    let spec = PopulationSpec {
+        n: 8,
+        ..PopulationSpec::default()
+    };
+    let mut cache = EnvelopeCache::new();
+    cache.set_capable(Some(spec));
+    let env = cache
+        .compute(
+            &template,
+            &asset,
+            &grid,
+            &s.solve_options(),
+            &EnvelopeProgress::new(),
+        )
+        .expect("envelope");
+    let plain = envelope(&s, &grid);
+    let mut posed = 0;
+    for (p, q) in env.points.iter().zip(&plain.points) {
+        // The other measures are those of the envelope without it.
+        assert_eq!(
+            (p.status, p.max_nmfp, p.effort_eq7),
+            (q.status, q.max_nmfp, q.effort_eq7)
+        );
+        assert!(q.capable.is_none() && q.value(Measure::Capable).is_none());
+        match p.posture {
+            None => assert!(p.capable.is_none()),
+            Some(posture) => {
+                posed += 1;
+                let own = percent_capable(&asset, &posture, &template, &spec, &s.solve_options())
+                    .expect("capable");
+                let c = p.capable.expect("computed");
+                assert_eq!(
+                    (
+                        c.female.capable,
+                        c.female.subjects,
+                        c.male.capable,
+                        c.male.subjects
+                    ),
+                    (
+                        own.female.capable,
+                        own.female.subjects,
+                        own.male.capable,
+                        own.male.subjects
+                    )
+                );
+                let lower = c
+                    .female
+                    .percent()
+                    .expect("women")
+                    .min(c.male.percent().expect("men"));
+                assert_eq!(p.value(Measure::Capable), Some(lower));
+            }
+        }
+    }
+    assert!(posed >= 4, "{:?}", env.counts());
+    assert!(!Measure::Capable.larger_is_worse() && Measure::Capable.needs_population());
+    let csv = envelope_csv(&env);
+    let col = |name: &str| {
+        ENVELOPE_COLUMNS
+            .iter()
+            .position(|c| *c == name)
+            .expect("column")
+    };
+    let (female, male) = (col("capable_female_pct"), col("capable_male_pct"));
+    for (line, p) in csv.lines().skip(1).zip(&env.points) {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(cells[female].is_empty(), p.posture.is_none(), "{line}");
+        assert_eq!(cells[male].is_empty(), p.posture.is_none(), "{line}");
+    }
+}
+
+/// Coarse to fine (the app's order, D77): lines asked for in any order are the envelope's.
+#[test]
+fn lines_in_any_order_are_the_envelopes() {
+    use shoulderlab::envelope::EnvelopeCache;
+    let s = scenario();
+    let grid = small_grid();
+    let whole = envelope(&s, &grid);
+    let asset = ModelAsset::default_asset().expect("asset");
+    let [na, ne, nd] = grid.dims();
+    let order: Vec<usize> = (0..na * ne)
+        .rev()
+        .step_by(2)
+        .chain((0..na * ne).rev())
+        .collect();
+    let lines = EnvelopeCache::new()
+        .compute_line_list(
+            &s.trial().expect("trial"),
+            &asset,
+            &grid,
+            &s.solve_options(),
+            &order,
+            &EnvelopeProgress::new(),
+        )
+        .expect("lines");
+    assert_eq!(lines.len(), na * ne, "each line once");
+    for (n, points) in lines {
+        assert_eq!(points[..], whole.points[n * nd..(n + 1) * nd], "line {n}");
+    }
+}

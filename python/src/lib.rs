@@ -27,7 +27,9 @@ use shoulderlab::export::{element_stem, envelope_csv, write_trial_files, Writer}
 use shoulderlab::model::asset::{ModelAsset, ELEMENT_NAMES, N_ELEMENTS};
 use shoulderlab::model::subject::Subject;
 use shoulderlab::motion::{LandmarkMap, LengthUnit, MarkerData, Motion as LabMotion};
-use shoulderlab::pipeline::{Evaluation, MotionSource, Pipeline};
+use shoulderlab::pipeline::{
+    percent_capable, Evaluation, MotionSource, PercentCapable, Pipeline, PopulationSpec,
+};
 use shoulderlab::scenario::file::{Format, ScenarioDocument, ScenarioFileError};
 use shoulderlab::scenario::{
     parse_alpha_c, parse_objective, parse_solver, subject_preset, HandForce, Load, Scenario as Sc,
@@ -837,6 +839,8 @@ pub struct TrialResult {
     eval: Evaluation,
     /// `shoulderlab pose --json`'s report, for a posture.
     report: Option<String>,
+    /// Percent capable of the posture (docs/model.md §8.2), for a posture.
+    capable: Option<PercentCapable>,
 }
 
 impl TrialResult {
@@ -867,6 +871,31 @@ impl TrialResult {
 
 #[pymethods]
 impl TrialResult {
+    /// Percent capable of a posture (`pose`; docs/model.md §8.2): a dict with `female` and
+    /// `male`, each `{"subjects", "capable", "excluded", "percent"}` (`percent` None when no
+    /// subject was counted), and `population` (`n` per sex, `seed`); None for a trial or with
+    /// `population=0`.
+    #[getter]
+    fn capable<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        let Some(c) = &self.capable else {
+            return Ok(None);
+        };
+        let d = PyDict::new(py);
+        for (name, share) in [("female", c.female), ("male", c.male)] {
+            let s = PyDict::new(py);
+            s.set_item("subjects", share.subjects)?;
+            s.set_item("capable", share.capable)?;
+            s.set_item("excluded", share.excluded)?;
+            s.set_item("percent", share.percent())?;
+            d.set_item(name, s)?;
+        }
+        let pop = PyDict::new(py);
+        pop.set_item("n", c.population.n)?;
+        pop.set_item("seed", c.population.seed)?;
+        d.set_item("population", pop)?;
+        Ok(Some(d))
+    }
+
     /// Sample times [s], [frames].
     #[getter]
     fn time<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
@@ -1166,13 +1195,14 @@ fn solve(py: Python<'_>, scenario: &Scenario) -> PyResult<TrialResult> {
         scenario: scenario.inner.clone(),
         eval,
         report: None,
+        capable: None,
     })
 }
 
 /// One posture held still against the static loads (`shoulderlab pose`): the static hold's
 /// result (every frame the same posture) with `report`, the pose's JSON report.
 #[pyfunction]
-#[pyo3(signature = (*, plane=None, elevation=None, rotation=None, elbow=None, forearm=None, torso=None, subject=None, alpha_c=None, load=None, hand_force=None, theta=None))]
+#[pyo3(signature = (*, plane=None, elevation=None, rotation=None, elbow=None, forearm=None, torso=None, subject=None, alpha_c=None, load=None, hand_force=None, theta=None, population=200, seed=1))]
 #[allow(clippy::too_many_arguments)]
 fn pose(
     py: Python<'_>,
@@ -1187,7 +1217,14 @@ fn pose(
     load: Option<&Bound<'_, PyAny>>,
     hand_force: Option<&Bound<'_, PyAny>>,
     theta: Option<f64>,
+    population: usize,
+    seed: u64,
 ) -> PyResult<TrialResult> {
+    if population > 100_000 {
+        return Err(ScenarioError::new_err(
+            "population: at most 100000 subjects per sex (0: no percent capable)",
+        ));
+    }
     // As `shoulderlab pose`: the default scenario in posture mode, the arguments given over
     // it (the same defaults as the command line's), solved through the scenario's trial.
     let d = Sc::default();
@@ -1236,24 +1273,42 @@ fn pose(
     scenario.validate().map_err(scenario_err)?;
     let trial = scenario.trial().map_err(scenario_err)?;
     let solve_options = scenario.solve_options();
-    let (eval, report) = py
+    let (eval, report, capable) = py
         .detach(|| -> Result<_, shoulderlab::pipeline::PipelineError> {
             let mut pipeline = Pipeline::with_asset(trial, ModelAsset::default_asset()?)?;
             pipeline.solve_options = solve_options;
             let eval = pipeline.evaluate()?;
+            // As `shoulderlab pose --population N --seed S`.
+            let capable = match (population, &pipeline.trial().source) {
+                (0, _) => None,
+                (n, MotionSource::Posture(posture)) => Some(percent_capable(
+                    &pipeline.model().asset,
+                    posture,
+                    pipeline.trial(),
+                    &PopulationSpec {
+                        n,
+                        seed,
+                        ..PopulationSpec::default()
+                    },
+                    &pipeline.solve_options,
+                )?),
+                _ => None,
+            };
             let report = eval.geometry.first().map(|frame| {
-                let hold = StaticHoldReport::new(pipeline.trial(), &eval);
+                let hold =
+                    StaticHoldReport::new(pipeline.trial(), &eval).map(|h| h.with_capable(capable));
                 let r = shoulderlab::export::pose::PoseReport::new(pipeline.model(), frame)
                     .with_static_hold(hold);
                 serde_json::to_string(&r).unwrap_or_default()
             });
-            Ok((eval, report))
+            Ok((eval, report, capable))
         })
         .map_err(lib_err)?;
     Ok(TrialResult {
         scenario,
         eval,
         report,
+        capable,
     })
 }
 

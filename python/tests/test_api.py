@@ -182,6 +182,30 @@ def test_pose_envelope_and_reach_equal_the_command_line(cli, tmp_path):
     assert syn["d_max_m"] > 0.5
 
 
+def test_pose_gives_percent_capable_per_sex_as_the_command_line(cli):
+    out = cli(["pose", "--arm-elevation", "90", "--elbow", "0", "--load", "4kg",
+               "--population", "30", "--seed", "7", "--json"])
+    p = sl.pose(elevation=90, elbow=0, load="4kg", population=30, seed=7)
+    c = p.capable
+    assert c == {
+        sex: {k: v for k, v in share.items()}
+        for sex, share in json.loads(out.stdout)["static_hold"]["capable"].items()
+        if sex in ("female", "male")
+    } | {"population": {"n": 30, "seed": 7}}
+    for sex in ("female", "male"):
+        share = c[sex]
+        assert share["subjects"] + share["excluded"] == 30
+        assert 0 <= share["capable"] <= share["subjects"]
+        assert share["percent"] == pytest.approx(100 * share["capable"] / share["subjects"])
+    # A heavier load at the straight arm held out: no more people can hold it.
+    heavier = sl.pose(elevation=90, elbow=0, load="10kg", population=30, seed=7).capable
+    assert heavier["female"]["capable"] <= c["female"]["capable"]
+    assert heavier["male"]["capable"] <= c["male"]["capable"]
+    assert heavier["female"]["percent"] < 100
+    assert sl.pose(elevation=90, population=0).capable is None
+    assert sl.solve(scenario()).capable is None
+
+
 def test_to_dataframe_has_the_frames_columns():
     pd = pytest.importorskip("pandas")
     r = sl.solve(scenario())

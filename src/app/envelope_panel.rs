@@ -48,6 +48,11 @@ impl ShoulderApp {
                 }
                 ui.checkbox(&mut e.show, "show");
             }
+            ui.checkbox(&mut e.live, "follow changes").on_hover_text(
+                "once computed, the envelope is re-solved after every change of load, hand \
+                 force, θ or model settings (each hold warm from its last solution, coarse to \
+                 fine)",
+            );
         });
         let before = e.measure;
         egui::ComboBox::from_label("colour points by")
@@ -87,11 +92,21 @@ impl ShoulderApp {
             ui.label(format!(
                 "{solved} solved, {unsolved} not solved (grey), {unreachable} out of reach (+)"
             ));
-            if e.stale(&scenario) {
+            if e.updating || (e.running() && e.live) {
+                ui.label("updating for this setting…");
+            } else if e.stale(&scenario) {
                 ui.colored_label(
                     egui::Color32::from_rgb(170, 90, 0),
                     "computed for an earlier setting: recompute for this one",
                 );
+            }
+            if e.measure == Measure::Capable {
+                ui.label(format!(
+                    "percent capable over {} women and {} men sampled (seed 1; the command \
+                     line's envelope --measure capable samples 200 each)",
+                    super::envelope::APP_CAPABLE_SUBJECTS,
+                    super::envelope::APP_CAPABLE_SUBJECTS
+                ));
             }
         }
         if let Some(err) = &e.error {
@@ -99,10 +114,19 @@ impl ShoulderApp {
         }
     }
 
-    /// Take finished envelope steps (each frame).
+    /// Take finished envelope steps, and follow the setting (each frame).
     pub(super) fn poll_envelope(&mut self, ctx: &egui::Context) {
         if self.envelope.poll() {
             ctx.request_repaint();
+        }
+        if self.envelope.follow(&self.settings.scenario) {
+            ctx.request_repaint();
+        }
+        if self.envelope.capable.follow(&self.settings.scenario) {
+            ctx.request_repaint();
+        }
+        if self.envelope.capable.busy() {
+            ctx.request_repaint_after(Duration::from_millis(30));
         }
         if self.envelope.running() {
             ctx.request_repaint_after(Duration::from_millis(50));

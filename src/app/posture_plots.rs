@@ -145,6 +145,7 @@ impl ShoulderApp {
                 let h = (height * 0.2).clamp(110.0, 180.0);
                 torque_bars(ui, e, ghost, h);
                 ui.separator();
+                super::envelope::capable_line(ui, &self.envelope.capable, &s.scenario);
                 match hold.filter(|_| solved) {
                     Some(h) => {
                         self.muscle_table(ui, h);

@@ -371,7 +371,13 @@ impl Painter {
         if let Some(e) = &spec.envelope {
             let measure = e.measure().map_err(anyhow::Error::msg)?;
             let grid = super::envelope::grid_from(&e.azimuth, &e.elevation, &e.distance)?;
-            let env = super::envelope::compute(scenario, &grid)?;
+            let env = super::envelope::compute(
+                scenario,
+                &grid,
+                measure
+                    .needs_population()
+                    .then(shoulderlab::pipeline::PopulationSpec::default),
+            )?;
             let shown = EnvelopeView {
                 level: e.level.map(|l| l / measure.display_factor()),
                 ..EnvelopeView::new(measure)

@@ -10,11 +10,12 @@ use clap::Args;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use shoulderlab::envelope::{
-    compute_envelope, Envelope, EnvelopeGrid, EnvelopeProgress, GridAxis, Measure, PointStatus,
+    Envelope, EnvelopeCache, EnvelopeGrid, EnvelopeProgress, GridAxis, Measure, PointStatus,
 };
 use shoulderlab::export::write::is_stdout;
 use shoulderlab::export::{envelope_csv, Writer};
 use shoulderlab::model::asset::{ModelAsset, ELEMENT_NAMES};
+use shoulderlab::pipeline::PopulationSpec;
 use shoulderlab::scenario::Scenario;
 
 use super::args::{check_plausible, ScenarioArgs};
@@ -36,9 +37,23 @@ pub struct EnvelopeArgs {
     #[arg(long, default_value = "40:100:10")]
     pub distance: String,
     /// The measure the printed summary is about: effort-eq7, effort-eq8, max-nmfp, gh-contact,
-    /// stability-margin (the table has them all).
+    /// stability-margin, capable (percent capable, the lower of women and men; the table has
+    /// them all, percent capable only with this or --capable).
     #[arg(long, default_value = "effort-eq7")]
     pub measure: String,
+    /// Also give each point's percent capable (docs/model.md §8.2: the share of sampled women
+    /// and of sampled men who can hold the point's posture with this load and hand force;
+    /// columns capable_female_pct, capable_male_pct). Implied by --measure capable. It solves
+    /// every subject's hold at every point (2 × --population holds per point).
+    #[arg(long)]
+    pub capable: bool,
+    /// Subjects per sex percent capable counts (sampled jointly from NHANES stature and mass,
+    /// docs/model.md §2.1.1).
+    #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    pub population: u32,
+    /// Seed of the population sample.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
     /// Output CSV, one row per grid point (`-`: standard output, the summary then on standard
     /// error).
     #[arg(long)]
@@ -60,8 +75,13 @@ pub fn grid_from(azimuth: &str, elevation: &str, distance: &str) -> Result<Envel
 }
 
 /// The envelope of `s`'s subject, load, hand force and model settings over `grid`, with a
-/// progress bar on standard error.
-pub fn compute(s: &Scenario, grid: &EnvelopeGrid) -> Result<Envelope> {
+/// progress bar on standard error; with each point's percent capable over `capable`'s
+/// population when given.
+pub fn compute(
+    s: &Scenario,
+    grid: &EnvelopeGrid,
+    capable: Option<PopulationSpec>,
+) -> Result<Envelope> {
     // The holds are static whatever --static-loads says (docs/model.md §8.1).
     let template = s.trial()?;
     let asset = ModelAsset::default_asset()?;
@@ -80,7 +100,10 @@ pub fn compute(s: &Scenario, grid: &EnvelopeGrid) -> Result<Envelope> {
                 std::thread::sleep(std::time::Duration::from_millis(100));
             }
         });
-        let r = compute_envelope(&template, &asset, grid, &s.solve_options(), &progress);
+        // A fresh cache: every point is its hold solved on its own.
+        let mut cache = EnvelopeCache::new();
+        cache.set_capable(capable);
+        let r = cache.compute(&template, &asset, grid, &s.solve_options(), &progress);
         finished.store(true, Ordering::Relaxed);
         r
     });
@@ -97,7 +120,12 @@ pub fn envelope(a: &EnvelopeArgs) -> Result<super::Status> {
     check_plausible(s.load, s.hand_force, None, a.scenario.allow_implausible)?;
     let total = grid.len();
     let started = std::time::Instant::now();
-    let env = compute(&s, &grid)?;
+    let capable = (a.capable || measure.needs_population()).then(|| PopulationSpec {
+        n: a.population as usize,
+        seed: a.seed,
+        ..PopulationSpec::default()
+    });
+    let env = compute(&s, &grid, capable)?;
     writer.write(&a.out, envelope_csv(&env).as_bytes())?;
     let console = super::Console::new(is_stdout(&a.out));
     let (solved, unsolved, unreachable) = env.counts();

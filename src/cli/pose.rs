@@ -20,7 +20,7 @@ use shoulderlab::export::static_hold::StaticHoldReport;
 use shoulderlab::export::write::is_stdout;
 use shoulderlab::export::Writer;
 use shoulderlab::model::asset::ModelAsset;
-use shoulderlab::pipeline::{MotionSource, Pipeline};
+use shoulderlab::pipeline::{percent_capable, MotionSource, Pipeline, PopulationSpec};
 use shoulderlab::scenario::{Mode, Scenario};
 
 use super::args::{
@@ -48,6 +48,14 @@ pub struct PoseArgs {
     /// Overwrite an existing SVG file.
     #[arg(long)]
     pub force: bool,
+    /// Subjects per sex of the population percent capable counts (docs/model.md §8.2: the
+    /// share of sampled women and men who can hold this posture with this load and hand force;
+    /// 0: not computed).
+    #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(0..=100_000))]
+    pub population: u32,
+    /// Seed of the population sample.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
 }
 
 impl PoseArgs {
@@ -99,7 +107,23 @@ pub fn pose(a: &PoseArgs) -> Result<super::Status> {
     let Some(frame) = eval.geometry.first() else {
         anyhow::bail!("the static posture has no frame (a bug)");
     };
-    let hold = StaticHoldReport::new(pipeline.trial(), &eval);
+    // Percent capable of the posture with this load and hand force (docs/model.md §8.2).
+    let capable = match (a.population, &pipeline.trial().source) {
+        (0, _) => None,
+        (n, MotionSource::Posture(posture)) => Some(percent_capable(
+            &model.asset,
+            posture,
+            pipeline.trial(),
+            &PopulationSpec {
+                n: n as usize,
+                seed: a.seed,
+                ..PopulationSpec::default()
+            },
+            &pipeline.solve_options,
+        )?),
+        _ => None,
+    };
+    let hold = StaticHoldReport::new(pipeline.trial(), &eval).map(|h| h.with_capable(capable));
     let solved = hold.as_ref().is_some_and(|h| h.status == "solved");
     let report = PoseReport::new(model, frame).with_static_hold(hold);
     if let Some(path) = &a.svg {

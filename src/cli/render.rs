@@ -16,7 +16,7 @@ use shoulderlab::envelope::Measure;
 use shoulderlab::model::asset::Bone;
 use shoulderlab::model::geometry::BonePoses;
 use shoulderlab::motion::reach::Phase;
-use shoulderlab::pipeline::{Evaluation, Pipeline};
+use shoulderlab::pipeline::{Evaluation, Pipeline, PopulationSpec};
 use shoulderlab::render::Offscreen;
 use shoulderlab::scene::envelope::{add_envelope, EnvelopeView};
 use shoulderlab::scene::{
@@ -388,7 +388,11 @@ pub fn render(a: &RenderArgs) -> Result<super::Status> {
             .get(drawn.frame)
             .is_some_and(|f| f.status.is_solved());
         if let Some((measure, grid)) = &envelope_view {
-            let env = super::envelope::compute(&scenario, grid)?;
+            let env = super::envelope::compute(
+                &scenario,
+                grid,
+                measure.needs_population().then(PopulationSpec::default),
+            )?;
             let view = EnvelopeView {
                 colormap,
                 level: a.envelope_level.map(|l| l / measure.display_factor()),

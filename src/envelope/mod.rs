@@ -39,7 +39,7 @@ use std::sync::Arc;
 use crate::math::Vec3;
 use crate::model::geometry::Posture;
 use crate::motion::reach::Target;
-use crate::pipeline::{PipelineError, Trial};
+use crate::pipeline::{PercentCapable, PipelineError, Trial};
 
 /// One axis of the grid: `start`, `start + step`, … up to `stop` (inclusive).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -265,6 +265,10 @@ pub struct EnvelopePoint {
     pub gh_contact_n: Option<f64>,
     /// Margin to the stability limit [1] ([`stability_margin`]).
     pub stability_margin: Option<f64>,
+    /// Percent capable of the hold posture (docs/model.md §8.2: the share of a sampled
+    /// population of each sex that can hold it with this load and hand force); None out of
+    /// reach, or when the envelope was computed without it ([`EnvelopeCache::set_capable`]).
+    pub capable: Option<PercentCapable>,
 }
 
 impl EnvelopePoint {
@@ -283,6 +287,7 @@ impl EnvelopePoint {
             max_nmfp_element: None,
             gh_contact_n: None,
             stability_margin: None,
+            capable: None,
         }
     }
 
@@ -294,6 +299,7 @@ impl EnvelopePoint {
             Measure::MaxNmfp => self.max_nmfp,
             Measure::GhContact => self.gh_contact_n,
             Measure::StabilityMargin => self.stability_margin,
+            Measure::Capable => self.capable.and_then(|c| c.lower_percent()),
         }
     }
 }
@@ -313,16 +319,19 @@ pub enum Measure {
     GhContact,
     /// The margin to the stability limit (1 = pure compression, 0 = on the limit).
     StabilityMargin,
+    /// Percent capable (docs/model.md §8.2), of the sex with the lower share (%).
+    Capable,
 }
 
 impl Measure {
     /// Every measure, in menu order.
-    pub const ALL: [Measure; 5] = [
+    pub const ALL: [Measure; 6] = [
         Measure::EffortEq7,
         Measure::EffortEq8,
         Measure::MaxNmfp,
         Measure::GhContact,
         Measure::StabilityMargin,
+        Measure::Capable,
     ];
 
     /// The name on the command line and in links.
@@ -333,6 +342,7 @@ impl Measure {
             Measure::MaxNmfp => "max-nmfp",
             Measure::GhContact => "gh-contact",
             Measure::StabilityMargin => "stability-margin",
+            Measure::Capable => "capable",
         }
     }
 
@@ -344,6 +354,7 @@ impl Measure {
             Measure::MaxNmfp => "largest muscle force, % of capacity",
             Measure::GhContact => "GH contact force [N]",
             Measure::StabilityMargin => "margin to the stability limit [1]",
+            Measure::Capable => "percent capable, the lower of women and men [%]",
         }
     }
 
@@ -356,9 +367,15 @@ impl Measure {
         }
     }
 
-    /// Whether a larger value is worse (all but the stability margin).
+    /// Whether a larger value is worse (all but the stability margin and percent capable).
     pub fn larger_is_worse(self) -> bool {
-        !matches!(self, Measure::StabilityMargin)
+        !matches!(self, Measure::StabilityMargin | Measure::Capable)
+    }
+
+    /// Whether the envelope computes this measure only when asked (percent capable: a
+    /// population's holds at every point, [`EnvelopeCache::set_capable`]).
+    pub fn needs_population(self) -> bool {
+        self == Measure::Capable
     }
 
     /// From [`Measure::name`].

@@ -14,7 +14,8 @@ use crate::model::geometry::{Model, Posture};
 use crate::model::subject::Subject;
 use crate::motion::reach::{hold_posture_on_line, max_reach, ReachError, Target};
 use crate::pipeline::{
-    HoldResult, HoldStages, MotionSource, Pipeline, PipelineError, Start, Trial,
+    CapablePopulation, HoldResult, HoldStages, MotionSource, Pipeline, PipelineError,
+    PopulationSpec, Start, Trial,
 };
 use crate::solve::{FastSolver, ForceProblem, SolveOptions};
 
@@ -58,6 +59,10 @@ pub struct EnvelopeCache {
     model: Option<Model>,
     /// Per line (grid order), its points once computed.
     lines: Vec<Option<Vec<PointCache>>>,
+    /// The population percent capable is counted over, when asked for.
+    capable: Option<PopulationSpec>,
+    /// Its subjects' models (made on the first computation that needs them).
+    population: Option<CapablePopulation>,
 }
 
 /// A solver's reused buffers (one per rayon work split).
@@ -91,6 +96,22 @@ impl EnvelopeCache {
         Self::default()
     }
 
+    /// Also give each point's percent capable over `spec`'s population (docs/model.md §8.2;
+    /// [`crate::envelope::Measure::Capable`]), or stop giving it (`None`, the default). It
+    /// solves the hold of every subject at every point: 400 holds per point for the default
+    /// population.
+    pub fn set_capable(&mut self, spec: Option<PopulationSpec>) {
+        if spec != self.capable {
+            self.population = None;
+        }
+        self.capable = spec;
+    }
+
+    /// The population percent capable is counted over, if any ([`EnvelopeCache::set_capable`]).
+    pub fn capable(&self) -> Option<PopulationSpec> {
+        self.capable
+    }
+
     /// Make the cache fit `template`'s subject and rhythm form, `asset` and `grid` (dropping
     /// what it kept for others); validates the inputs.
     fn prepare(
@@ -113,6 +134,19 @@ impl EnvelopeCache {
             self.key = Some(key);
             let [na, ne, _] = grid.dims();
             self.lines = vec![None; na * ne];
+        }
+        match self.capable {
+            Some(spec) => {
+                let fits = same_asset
+                    && self
+                        .population
+                        .as_ref()
+                        .is_some_and(|p| p.fits(template, &spec));
+                if !fits {
+                    self.population = Some(CapablePopulation::new(asset, template, spec));
+                }
+            }
+            None => self.population = None,
         }
         Ok(())
     }
@@ -143,13 +177,34 @@ impl EnvelopeCache {
         lines: std::ops::Range<usize>,
         progress: &EnvelopeProgress,
     ) -> Result<Vec<EnvelopePoint>, EnvelopeError> {
+        let list: Vec<usize> = lines.collect();
+        let per_line = self.compute_line_list(template, asset, grid, options, &list, progress)?;
+        Ok(per_line
+            .into_iter()
+            .flat_map(|(_, points)| points)
+            .collect())
+    }
+
+    /// The points of each line in `lines`, in that order (a line given twice, or beyond the
+    /// grid, is left out), as [`EnvelopeCache::compute`] computes them: the lines in parallel on
+    /// native targets. A caller refining an envelope coarse to fine asks for every other line
+    /// first and for the rest next.
+    pub fn compute_line_list(
+        &mut self,
+        template: &Trial,
+        asset: &ModelAsset,
+        grid: &EnvelopeGrid,
+        options: &SolveOptions,
+        lines: &[usize],
+        progress: &EnvelopeProgress,
+    ) -> Result<Vec<(usize, Vec<EnvelopePoint>)>, EnvelopeError> {
         self.prepare(template, asset, grid)?;
         let trial = hold_trial(template);
         let Some(model) = self.model.as_ref() else {
             unreachable!("prepare sets the model")
         };
+        let population = self.population.as_ref();
         let n_lines = self.lines.len();
-        let range = lines.start.min(n_lines)..lines.end.min(n_lines);
         let (azimuths, elevations, distances) = (
             grid.azimuth.values(),
             grid.elevation.values(),
@@ -171,35 +226,48 @@ impl EnvelopeCache {
             };
             let out = points
                 .iter_mut()
-                .map(|p| solve_point(model, &trial, options, buffers, p))
-                .collect::<Result<Vec<_>, _>>()?;
+                .map(|p| {
+                    let mut point = solve_point(model, &trial, options, buffers, p)?;
+                    if let (Some(pop), Some(posture)) = (population, &point.posture) {
+                        point.capable = Some(pop.percent_capable(posture, &trial, options)?);
+                    }
+                    Ok(point)
+                })
+                .collect::<Result<Vec<_>, EnvelopeError>>()?;
             progress.add(out.len());
             Ok(out)
         };
-        let slots = &mut self.lines[range.clone()];
+        // The asked lines' slots, once each, in the order asked.
+        let mut asked = vec![false; n_lines];
+        let order: Vec<usize> = lines
+            .iter()
+            .copied()
+            .filter(|&n| n < n_lines && !std::mem::replace(&mut asked[n], true))
+            .collect();
+        let mut by_line: Vec<Option<&mut Option<Vec<PointCache>>>> =
+            self.lines.iter_mut().map(Some).collect();
+        let slots: Vec<(usize, &mut Option<Vec<PointCache>>)> = order
+            .iter()
+            .filter_map(|&n| Some((n, by_line[n].take()?)))
+            .collect();
         #[cfg(not(target_arch = "wasm32"))]
         let chunks: Vec<Result<Vec<EnvelopePoint>, EnvelopeError>> = {
             use rayon::prelude::*;
             slots
-                .par_iter_mut()
-                .enumerate()
-                .map_init(Buffers::new, |b, (k, c)| line_job(b, (range.start + k, c)))
+                .into_par_iter()
+                .map_init(Buffers::new, line_job)
                 .collect()
         };
         #[cfg(target_arch = "wasm32")]
         let chunks: Vec<Result<Vec<EnvelopePoint>, EnvelopeError>> = {
             let mut b = Buffers::new();
-            slots
-                .iter_mut()
-                .enumerate()
-                .map(|(k, c)| line_job(&mut b, (range.start + k, c)))
-                .collect()
+            slots.into_iter().map(|s| line_job(&mut b, s)).collect()
         };
-        let mut points = Vec::with_capacity(range.len() * distances.len());
-        for c in chunks {
-            points.extend(c?);
-        }
-        Ok(points)
+        order
+            .into_iter()
+            .zip(chunks)
+            .map(|(n, c)| Ok((n, c?)))
+            .collect()
     }
 }
 
@@ -334,6 +402,7 @@ fn measure(
         stability_margin: stability_margin(f.gh_force_glenoid, trial.params.stability_multiplier)
             .map(|m| if (-1e-9..0.0).contains(&m) { 0.0 } else { m })
             .and_then(finite),
+        capable: None,
     }
 }
 

@@ -12,7 +12,10 @@
 //! at GH), `effort_eq7, effort_eq8` (Borg CR-10, raw regression values; τn the hold's static
 //! torque over τS, D55), `max_nmfp` (fraction of F_max), `max_nmfp_element` (Appendix F number),
 //! `max_nmfp_name`, `gh_contact_n` (|G|), `stability_margin` (1 − shear ratio over the
-//! polygon's, docs/model.md §5.4), `reason` (why not solved or out of reach, quoted).
+//! polygon's, docs/model.md §5.4), `capable_female_pct, capable_male_pct` (percent capable of
+//! the hold posture, docs/model.md §8.2: the share of the sampled women and men who can hold
+//! it; empty unless asked for, `shoulderlab envelope --measure capable` or `--capable`),
+//! `reason` (why not solved or out of reach, quoted).
 //!
 //! An empty cell is a value that was not computed: out of reach, nothing but the target (and
 //! the target point where the line has a maximum reach); not solved, no muscle measure.
@@ -25,7 +28,7 @@ use crate::envelope::Envelope;
 use crate::model::asset::ELEMENT_NAMES;
 
 /// The header (module docs).
-pub const ENVELOPE_COLUMNS: [&str; 26] = [
+pub const ENVELOPE_COLUMNS: [&str; 28] = [
     "subject",
     "azimuth",
     "elevation",
@@ -51,6 +54,8 @@ pub const ENVELOPE_COLUMNS: [&str; 26] = [
     "max_nmfp_name",
     "gh_contact_n",
     "stability_margin",
+    "capable_female_pct",
+    "capable_male_pct",
     "reason",
 ];
 
@@ -99,6 +104,8 @@ pub fn envelope_csv(env: &Envelope) -> String {
                 .map_or_else(String::new, |n| format!("\"{n}\"")),
             opt(p.gh_contact_n),
             opt(p.stability_margin),
+            opt(p.capable.and_then(|c| c.female.percent())),
+            opt(p.capable.and_then(|c| c.male.percent())),
             p.reason
                 .as_deref()
                 .map_or_else(String::new, |r| format!("\"{}\"", r.replace('"', "'"))),

@@ -16,7 +16,7 @@ use serde::Serialize;
 
 use crate::equilibrium::{Axis, Joint, StContact, Unknown};
 use crate::model::asset::{ELEMENT_NAMES, N_ELEMENTS};
-use crate::pipeline::{Evaluation, Trial};
+use crate::pipeline::{Evaluation, PercentCapable, Trial};
 use crate::scenario::{explain_unsolved_in, Surface};
 
 /// One element's solved force.
@@ -95,6 +95,10 @@ pub struct StaticHoldReport {
     pub elements: Vec<ElementForce>,
     /// The joint contact forces.
     pub contacts: ContactForces,
+    /// Percent capable (docs/model.md §8.2): per sex the subjects sampled, how many can hold
+    /// the posture with this load and hand force, the percentage; null when not computed
+    /// ([`StaticHoldReport::with_capable`]).
+    pub capable: Option<PercentCapable>,
 }
 
 impl StaticHoldReport {
@@ -167,7 +171,13 @@ impl StaticHoldReport {
                 scapulothoracic_superior_n: x(Unknown::Scapulothoracic(StContact::Superior)),
                 scapulothoracic_inferior_n: x(Unknown::Scapulothoracic(StContact::Inferior)),
             },
+            capable: None,
         })
+    }
+
+    /// The report with the posture's percent capable.
+    pub fn with_capable(self, capable: Option<PercentCapable>) -> Self {
+        Self { capable, ..self }
     }
 
     /// A plain-text summary for people: the loads, the contact forces and the working
@@ -189,6 +199,9 @@ impl StaticHoldReport {
             "  shoulder moment ({:+.3}, {:+.3}, {:+.3}) N·m, |M| {:.3} N·m; elbow flexion torque {:.3} N·m",
             m[0], m[1], m[2], self.shoulder_torque_nm, self.elbow_flexion_torque_nm
         );
+        if let Some(c) = &self.capable {
+            let _ = writeln!(s, "  {}", capable_text(c));
+        }
         if let Some(u) = &self.unsolved {
             let _ = writeln!(s, "  not solved ({}): {}", self.solver_status, u.message);
             return s;
@@ -242,4 +255,27 @@ impl StaticHoldReport {
         }
         s
     }
+}
+
+/// One line for people: "percent capable: women 93 % (186 of 200), men 99 % (…)", with the
+/// subjects left out (outside the body-segment regressions) where there are any.
+pub fn capable_text(c: &PercentCapable) -> String {
+    let share = |name: &str, s: crate::pipeline::CapableShare| {
+        let pct = s
+            .percent()
+            .map_or_else(|| "—".to_string(), |p| format!("{p:.0} %"));
+        let left = if s.excluded > 0 {
+            format!(", {} left out", s.excluded)
+        } else {
+            String::new()
+        };
+        format!("{name} {pct} ({} of {}{left})", s.capable, s.subjects)
+    };
+    format!(
+        "percent capable (can hold it; {} sampled per sex, seed {}): {}, {}",
+        c.population.n,
+        c.population.seed,
+        share("women", c.female),
+        share("men", c.male)
+    )
 }

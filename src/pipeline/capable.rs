@@ -43,8 +43,8 @@ impl Default for PopulationSpec {
     }
 }
 
-/// The share of one sex that can hold the posture.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+/// The share of one sex that can hold the posture (serialised with its `percent`).
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CapableShare {
     /// Subjects sampled.
     pub subjects: usize,
@@ -53,6 +53,18 @@ pub struct CapableShare {
     /// Subjects left out because the body-segment regressions refuse their stature and mass
     /// (docs/model.md §3.1, D15: out of the regression's range); not in `subjects`.
     pub excluded: usize,
+}
+
+impl serde::Serialize for CapableShare {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut st = s.serialize_struct("CapableShare", 4)?;
+        st.serialize_field("subjects", &self.subjects)?;
+        st.serialize_field("capable", &self.capable)?;
+        st.serialize_field("excluded", &self.excluded)?;
+        st.serialize_field("percent", &self.percent())?;
+        st.end()
+    }
 }
 
 impl CapableShare {
@@ -79,6 +91,15 @@ impl PercentCapable {
         match sex {
             Sex::Female => self.female,
             Sex::Male => self.male,
+        }
+    }
+
+    /// The lower of the two sexes' percentages [%] (a sex with no subject counted is left
+    /// out; None when neither has one): the share a design for both must go by.
+    pub fn lower_percent(&self) -> Option<f64> {
+        match (self.female.percent(), self.male.percent()) {
+            (Some(f), Some(m)) => Some(f.min(m)),
+            (f, m) => f.or(m),
         }
     }
 }

@@ -221,7 +221,7 @@ pub fn add_envelope(
 fn level_text(measure: Measure, level: f64) -> String {
     let x = level * measure.display_factor();
     match measure {
-        Measure::MaxNmfp => format!("{x:.0} %"),
+        Measure::MaxNmfp | Measure::Capable => format!("{x:.0} %"),
         Measure::GhContact => format!("{x:.0} N"),
         _ => format!("{x:.2}"),
     }
