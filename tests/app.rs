@@ -367,7 +367,9 @@ fn the_reach_envelope_is_computed_drawn_and_opened() {
     }
     h.snapshot("app_envelope_point_opened");
 
-    // A change of load makes it stale (kept, marked); a new one can be cancelled.
+    // Not following changes, a change of load makes it stale (kept, marked); a new one can be
+    // cancelled.
+    h.state_mut().envelope.live = false;
     let mut s = h.state().settings.scenario.clone();
     s.load = LoadInput::Kg(3.0);
     h.state_mut().set_scenario(s.clone());
@@ -379,6 +381,32 @@ fn the_reach_envelope_is_computed_drawn_and_opened() {
     h.state_mut().envelope.cancel();
     assert!(!h.state().envelope.running());
     assert!(h.state().envelope.result.is_some(), "the last result stays");
+
+    // Following changes (the default, D77), the envelope is re-solved for the new load by
+    // itself, coarse to fine, and equals the envelope of that setting computed on its own.
+    h.state_mut().envelope.live = true;
+    let mut s = h.state().settings.scenario.clone();
+    s.load = LoadInput::Kg(2.0);
+    h.state_mut().set_scenario(s.clone());
+    h.run_steps(2);
+    assert!(h.state_mut().wait_for_envelope(SOLVE), "followed");
+    h.run_steps(2);
+    assert!(!h.state().envelope.stale(&s));
+    let followed = h.state().envelope.result.clone().expect("an envelope").0;
+    let fresh = shoulderlab::envelope::compute_envelope(
+        &s.trial().expect("trial"),
+        &shoulderlab::model::asset::ModelAsset::default_asset().expect("asset"),
+        &followed.grid,
+        &s.solve_options(),
+        &shoulderlab::envelope::EnvelopeProgress::new(),
+    )
+    .expect("fresh");
+    for (a, f) in followed.points.iter().zip(&fresh.points) {
+        assert_eq!((a.status, a.load_kg), (f.status, f.load_kg));
+        if let (Some(x), Some(y)) = (a.max_nmfp, f.max_nmfp) {
+            assert!((x - y).abs() <= 1e-6 * (1.0 + y), "{x} vs {y}");
+        }
+    }
 }
 
 // Posture mode (issue 17): the mode switch, the sliders' posture solved as one static frame,

@@ -42,13 +42,19 @@ impl ShoulderApp {
 
     /// Block until the awaited solve finishes (tests, exports).
     pub fn wait_for_solve(&mut self, timeout: Duration) -> bool {
-        match self.solver.wait(timeout) {
+        let done = match self.solver.wait(timeout) {
             Some(d) => {
                 self.accept(d);
                 true
             }
             None => !self.solving(),
+        };
+        if done {
+            // Posture mode's percent capable too, so that what a test sees is complete.
+            let s = self.settings.scenario.clone();
+            self.envelope.capable.wait_for(&s, timeout);
         }
+        done
     }
 
     pub(super) fn accept(&mut self, d: solver::Done) {

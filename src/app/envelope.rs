@@ -645,6 +645,34 @@ impl CapableState {
         changed
     }
 
+    /// Block until `s`'s posture has its answer (tests, through `wait_for_solve`); false on a
+    /// timeout. Nothing to wait for outside posture mode.
+    pub fn wait_for(&mut self, s: &Scenario, timeout: Duration) -> bool {
+        if !s.is_posture() {
+            return true;
+        }
+        let started = super::platform::Instant::now();
+        loop {
+            self.follow(s);
+            if self.for_scenario(s).is_some_and(|(current, _)| current) {
+                return true;
+            }
+            let left = timeout.saturating_sub(started.elapsed());
+            if left.is_zero() {
+                return false;
+            }
+            match self.worker.recv_timeout(left) {
+                Some((id, trial, r)) => {
+                    if self.asked.as_ref().is_some_and(|(a, _)| *a == id) {
+                        self.asked = None;
+                    }
+                    self.result = Some((trial, r));
+                }
+                None => return false,
+            }
+        }
+    }
+
     /// Whether a job is with the worker.
     pub fn busy(&self) -> bool {
         self.asked.is_some()
