@@ -28,7 +28,7 @@ use super::{
 #[derive(Clone, Debug)]
 enum PointCache {
     /// Out of reach (the point as reported; it does not depend on the setting).
-    Unreachable(EnvelopePoint),
+    Unreachable(Box<EnvelopePoint>),
     /// A hold: its posture, target point and stages (with its last solution).
     Hold {
         target: Target,
@@ -302,11 +302,15 @@ fn line_cache(
                 Err(ReachError::Unreachable { reason, .. }) => {
                     let tp = (d_max > 0.0 && d_max.is_finite())
                         .then(|| target.direction() * (target.distance_pct / 100.0 * d_max));
-                    PointCache::Unreachable(EnvelopePoint::unreachable(target, tp, reason))
+                    PointCache::Unreachable(Box::new(EnvelopePoint::unreachable(
+                        target, tp, reason,
+                    )))
                 }
                 Err(ReachError::LineOutOfReach { .. }) => {
                     let reason = "no point of this line is within reach".to_string();
-                    PointCache::Unreachable(EnvelopePoint::unreachable(target, None, reason))
+                    PointCache::Unreachable(Box::new(EnvelopePoint::unreachable(
+                        target, None, reason,
+                    )))
                 }
                 Err(e) => return Err(PipelineError::from(e).into()),
             })
@@ -324,7 +328,7 @@ fn solve_point(
     p: &mut PointCache,
 ) -> Result<EnvelopePoint, EnvelopeError> {
     match p {
-        PointCache::Unreachable(point) => Ok(point.clone()),
+        PointCache::Unreachable(point) => Ok((**point).clone()),
         PointCache::Hold {
             target,
             posture,
