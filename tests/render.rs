@@ -72,6 +72,21 @@ fn golden_images() {
         },
     );
     snapshot::assert_snapshot("forward_reach_hold_wraps", &img);
+    // View ▸ Muscle labels with a muscle highlighted and its moment arm: the six most loaded
+    // muscles' labels, the highlighted one's and the moment arm's, placed without overlap and
+    // clear of the legend, in the app's font (issue 33 item 4).
+    let img = hold_image(
+        &mut gpu,
+        &p,
+        &e,
+        SceneOptions {
+            labels: true,
+            highlight: Some(20),
+            moment_arms: true,
+            ..view(View::Oblique)
+        },
+    );
+    snapshot::assert_snapshot("forward_reach_hold_labels", &img);
     // The procedural fallback bones.
     let img = hold_image_with(&mut gpu, &p, &e, view(View::Oblique), BoneStyle::Procedural);
     snapshot::assert_snapshot("forward_reach_hold_procedural", &img);

@@ -48,7 +48,22 @@ fn a_hold_frame_has_every_item_once_and_colours_follow_the_map() {
     ] {
         assert_eq!(count(&|k| *k == kind), 1, "{kind:?}");
     }
-    assert_eq!(s.labels.len(), 38);
+    // View ▸ Muscle labels names the most loaded elements only, most loaded first.
+    assert_eq!(s.labels.len(), shoulderlab::scene::DEFAULT_LABEL_COUNT);
+    let f = s.frame;
+    let load = |l: &shoulderlab::scene::Label| e.frames[f].nmfp[l.item.0 as usize - 101];
+    for pair in s.labels.windows(2) {
+        assert!(pair[0].item != pair[1].item);
+    }
+    let least_named = s.labels.iter().map(load).fold(f64::INFINITY, f64::min);
+    let named: HashSet<_> = s.labels.iter().map(|l| l.item.0 as usize - 101).collect();
+    let heavier_unnamed = (0..38)
+        .filter(|i| !named.contains(i) && e.frames[f].nmfp[*i] > least_named)
+        .count();
+    assert_eq!(
+        heavier_unnamed, 0,
+        "an unnamed element carries more than a named one"
+    );
     let ids: HashSet<_> = s.items.iter().map(|i| i.id).collect();
     assert_eq!(ids.len(), s.items.len(), "ids are unique");
     assert!(s.warnings.is_empty(), "{:?}", s.warnings);

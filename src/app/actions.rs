@@ -283,7 +283,7 @@ impl ShoulderApp {
 
     /// The bone meshes of the shown result in the style chosen (View ▸ Anatomical bones), or
     /// its procedural ones while the anatomical are not there (the browser, before they arrive).
-    fn shown_bones(&self) -> Option<&BoneMeshes> {
+    pub(super) fn shown_bones(&self) -> Option<&BoneMeshes> {
         let s = self.current.as_ref()?;
         Some(match (&s.anatomical, self.settings.bones) {
             (Some(a), BoneStyle::Anatomical) => a,
@@ -339,7 +339,7 @@ impl ShoulderApp {
             colour_by: self.settings.colour_by,
             wrap_surfaces: self.settings.wraps,
             view: self.settings.view,
-            camera: self.camera,
+            camera: Some(self.view_camera(&src, aspect)),
             aspect,
             highlight: self.hovered.or(self.hovered_in_list).or(self.selected),
             room: self.settings.room,
@@ -349,11 +349,8 @@ impl ShoulderApp {
             ..SceneOptions::default()
         };
         let mut scene = scene::build_at_time(&src, self.time_s, &options).ok()?;
-        let refit = self
-            .camera
-            .is_none()
-            .then_some((self.settings.view, aspect));
-        self.envelope.decorate(&mut scene, refit);
+        // The framing holds the envelope already (`view_camera`): no refit.
+        self.envelope.decorate(&mut scene, None);
         Some(scene)
     }
 }

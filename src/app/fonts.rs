@@ -25,14 +25,11 @@ use egui::{FontData, FontDefinitions, FontFamily, FontTweak};
 
 /// The browser build's text font: Ubuntu Light's Latin, Greek and symbol blocks (module docs).
 /// Ubuntu Font Licence 1.0 (`assets/fonts/UFL.txt`), renamed as its condition 2c asks.
-pub const WEB_TEXT_FONT: &[u8] = include_bytes!("../../assets/fonts/ubuntu-light-web.ttf");
+pub const WEB_TEXT_FONT: &[u8] = crate::render::text::WEB_TEXT_FONT;
 
 /// The text font of this build: the whole of Ubuntu Light on the desktop, the subset in the
 /// browser.
-#[cfg(not(target_arch = "wasm32"))]
-const TEXT_FONT: &[u8] = epaint_default_fonts::UBUNTU_LIGHT;
-#[cfg(target_arch = "wasm32")]
-const TEXT_FONT: &[u8] = WEB_TEXT_FONT;
+const TEXT_FONT: &[u8] = crate::render::text::TEXT_FONT;
 
 /// Ubuntu Light for both families, egui's icons as the fallback (as in egui's defaults).
 pub fn definitions() -> FontDefinitions {

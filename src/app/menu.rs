@@ -50,8 +50,15 @@ impl ShoulderApp {
                         .clicked()
                     {
                         self.settings.view = v;
-                        self.camera = None;
+                        self.reset_view();
                     }
+                }
+                if ui
+                    .button("Reset view")
+                    .on_hover_text("frame the model again from the named view")
+                    .clicked()
+                {
+                    self.reset_view();
                 }
                 ui.separator();
                 ui.checkbox(&mut self.settings.wraps, "Wrapping surfaces");

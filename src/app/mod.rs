@@ -87,8 +87,11 @@ pub struct ShoulderApp {
     pub file_dialog: Option<(PathBuf, String)>,
     /// Export image size [px].
     pub export_size: [u32; 2],
-    /// Camera (orbit/zoom by the user); None: fitted to the trial.
+    /// Camera (orbit/zoom by the user); None: the framed one ([`ShoulderApp::framing`]).
     pub camera: Option<scene::OrbitCamera>,
+    /// The camera the view was framed with, fitted once and kept as the posture and the trial
+    /// change (`view::Framing`); `reset_view` frames again.
+    pub framing: Option<view::Framing>,
     /// Show solve times in the status line (off for reproducible snapshots).
     pub show_timings: bool,
     /// The reach envelope: its controls, the one being computed, the last result.
@@ -188,6 +191,7 @@ impl ShoulderApp {
             file_dialog: None,
             export_size: [1920, 1080],
             camera: None,
+            framing: None,
             show_timings: true,
             envelope: envelope::EnvelopeState::new(),
             viewport_rect: None,

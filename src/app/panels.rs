@@ -52,8 +52,16 @@ impl ShoulderApp {
                             ("Home", "go to the start"),
                             ("F1", "this help"),
                             ("drag in the 3D view", "orbit"),
+                            ("right-, middle- or shift-drag in the 3D view", "pan"),
+                            (
+                                "scroll or pinch in the 3D view",
+                                "dolly in and out at the pointer",
+                            ),
+                            (
+                                "\"reset view\" (bottom left of the view)",
+                                "frame the model again",
+                            ),
                             ("drag the hand's ring", "pose the arm (posture mode)"),
-                            ("scroll in the 3D view", "zoom"),
                             ("click a muscle", "select it (in the view or the list)"),
                             ("click or drag in a plot", "move the time cursor"),
                         ] {

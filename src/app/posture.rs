@@ -13,7 +13,7 @@ use super::state::HandDrag;
 use super::ShoulderApp;
 use crate::math::Vec3;
 use crate::model::geometry::Model;
-use crate::motion::reach::{grip_position, solve_arm_from, within_ranges};
+use crate::motion::reach::{grip_position, solve_arm_continuing, within_ranges};
 use crate::scenario::posture::ANGLE_FIELDS;
 use crate::scenario::{Mode, PostureAngles, Scenario};
 use crate::scene::Scene;
@@ -207,7 +207,7 @@ impl ShoulderApp {
         true
     }
 
-    /// Re-pose the arm so that the grip is at `target` [m] (lab) by the reach IK, from the
+    /// Re-pose the arm so that the grip is at `target` [m] (lab) by the reach IK continuing the
     /// posture being edited (its torso lean and forearm rotation kept); a point the arm cannot
     /// reach, a posture outside the joint ranges the reach synthesis keeps to (elbow, clinical
     /// axial rotation, torso: [`within_ranges`]) or outside the sliders' ranges leaves the
@@ -218,7 +218,9 @@ impl ShoulderApp {
             return false;
         };
         let start = s.posture.posture();
-        let Some(sol) = solve_arm_from(&model, &target, start.torso(), &start) else {
+        // The smallest change of posture that puts the grip there: the swivel the posture has
+        // is continued, not replaced by the reach synthesis' rule (issue 33 item 7).
+        let Some(sol) = solve_arm_continuing(&model, &target, start.torso(), &start) else {
             self.status = "the hand cannot reach there".into();
             return false;
         };
@@ -246,8 +248,15 @@ fn project(scene: &Scene, rect: egui::Rect, p: V3) -> Option<egui::Pos2> {
     visible.then(|| rect.min + egui::vec2(x, y))
 }
 
-/// The handle over the view: a ring at the grip, filled while dragged.
-pub(super) fn paint_handle(painter: &egui::Painter, at: egui::Pos2, dragging: bool) {
+/// The handle over the view: a ring at the grip, filled while dragged, and its hint on the
+/// side (right, else left) where it covers none of `taken` (the legend, the warnings).
+/// Returns the rectangle the handle and its hint take.
+pub(super) fn paint_handle(
+    painter: &egui::Painter,
+    at: egui::Pos2,
+    dragging: bool,
+    taken: &[egui::Rect],
+) -> egui::Rect {
     let ring = Color32::from_rgb(230, 120, 20);
     let fill = if dragging {
         ring
@@ -255,11 +264,27 @@ pub(super) fn paint_handle(painter: &egui::Painter, at: egui::Pos2, dragging: bo
         Color32::from_white_alpha(160)
     };
     painter.circle(at, HANDLE_RADIUS, fill, egui::Stroke::new(2.5, ring));
-    painter.text(
-        at + egui::vec2(HANDLE_RADIUS + 4.0, 0.0),
-        egui::Align2::LEFT_CENTER,
-        "drag the hand",
+    let ink = Color32::from_rgb(150, 70, 10);
+    let galley = painter.layout_no_wrap(
+        "drag the hand".into(),
         egui::FontId::proportional(11.0),
-        Color32::from_rgb(150, 70, 10),
+        ink,
     );
+    let gap = HANDLE_RADIUS + 4.0;
+    let right = egui::Align2::LEFT_CENTER.anchor_size(at + egui::vec2(gap, 0.0), galley.size());
+    let left = egui::Align2::RIGHT_CENTER.anchor_size(at - egui::vec2(gap, 0.0), galley.size());
+    let clear = |r: &egui::Rect| {
+        painter.clip_rect().contains_rect(*r) && !taken.iter().any(|t| t.intersects(*r))
+    };
+    let hint = if clear(&right) || !clear(&left) {
+        right
+    } else {
+        left
+    };
+    painter.rect_filled(hint.expand(2.0), 3.0, Color32::from_white_alpha(200));
+    painter.galley(hint.min, galley, ink);
+    hint.union(egui::Rect::from_center_size(
+        at,
+        egui::Vec2::splat(2.0 * HANDLE_RADIUS + 4.0),
+    ))
 }

@@ -358,7 +358,7 @@ pub fn render(a: &RenderArgs) -> Result<super::Status> {
     // is all evaluated, so that the picture is the same.
     let camera = drawn.trial_poses.as_ref().map(|poses| {
         let points = scene::trial_points_of_poses(model, &bones, poses, eval.target_point);
-        OrbitCamera::fit_points(view, &points, aspect)
+        OrbitCamera::fit_points_within(view, &points, aspect, scene::FitFrame::BESIDE_LEGEND)
     });
     let options = SceneOptions {
         camera,
@@ -436,10 +436,11 @@ pub fn render(a: &RenderArgs) -> Result<super::Status> {
     // trial once, so it does not move between frames.
     let points = scene::trial_points(&src);
     let options = SceneOptions {
-        camera: Some(scene::OrbitCamera::fit_points(
+        camera: Some(scene::OrbitCamera::fit_points_within(
             view,
             &points,
             options.aspect,
+            options.fit_frame,
         )),
         ..options
     };

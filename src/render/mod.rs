@@ -13,7 +13,8 @@
 //!   [`Renderer::render`] does both into a caller-supplied view with its own pass.
 //! - [`Globals`], [`MeshVertex`], [`LineVertex`] (gpu_types.rs): the `#[repr(C)]` Pod structs
 //!   the GPU reads, mirrored by the WGSL structs of the same names in `shaders/`.
-//! - [`Offscreen`] (offscreen.rs): render + readback (rows padded to 256 bytes) to an image.
+//! - [`Offscreen`] (offscreen.rs): render + readback (rows padded to 256 bytes) to an image,
+//!   annotated in the app's font ([`text`]).
 //!
 //! Everything stays within WebGL2 limits: vertex and uniform buffers only, no storage buffers,
 //! no compute.
@@ -22,6 +23,7 @@ mod context;
 mod gpu_types;
 mod offscreen;
 mod pipelines;
+pub mod text;
 
 pub use context::GpuContext;
 pub use gpu_types::{Globals, Lighting, LineVertex, MeshVertex};

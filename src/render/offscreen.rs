@@ -33,6 +33,8 @@ pub struct Offscreen {
     targets: Option<Targets>,
     /// Composite the legend, time, warnings and labels onto the image (on by default).
     pub annotate: bool,
+    /// The annotations' font (the app's).
+    text: super::text::EguiText,
 }
 
 impl Offscreen {
@@ -54,6 +56,7 @@ impl Offscreen {
             renderer,
             targets: None,
             annotate: true,
+            text: super::text::EguiText::new(),
         }
     }
 
@@ -168,6 +171,7 @@ impl Offscreen {
             renderer,
             targets,
             annotate,
+            ..
         } = self;
         let t = targets
             .as_ref()
@@ -258,7 +262,7 @@ impl Offscreen {
             pixels,
         };
         if let Some(scene) = &pending.scene {
-            overlay::annotate(&mut image, scene);
+            overlay::annotate(&mut image, scene, &mut self.text);
         }
         Ok(Some(image))
     }

@@ -16,7 +16,8 @@ use glam::Vec3 as V3;
 use super::items::ItemList;
 use super::mesh;
 use super::types::{
-    mat4, v, ItemKind, Label, SceneOptions, ATTACH_INSERTION, ATTACH_ORIGIN, MOMENT_ARM_COLOURS,
+    mat4, v, ItemKind, Label, LabelKind, SceneOptions, ATTACH_INSERTION, ATTACH_ORIGIN,
+    MOMENT_ARM_COLOURS,
 };
 use crate::model::asset::Bone;
 use crate::model::geometry::{GeometryFrame, Model};
@@ -109,5 +110,6 @@ pub(super) fn moment_arm(
         ),
         anchor: tip.to_array(),
         item: id,
+        kind: LabelKind::Aid,
     });
 }

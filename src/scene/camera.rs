@@ -61,6 +61,48 @@ impl View {
     }
 }
 
+/// Nearest and farthest eye distances a zoom goes to [m].
+const MIN_DISTANCE: f32 = 0.1;
+const MAX_DISTANCE: f32 = 20.0;
+
+/// The part of the picture a fitted camera frames the points in, in normalised device
+/// coordinates (x right, y up, both −1 to 1).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FitFrame {
+    /// Left and right edges.
+    pub x: (f32, f32),
+    /// Bottom and top edges.
+    pub y: (f32, f32),
+}
+
+impl FitFrame {
+    /// The whole picture.
+    pub const FULL: Self = Self {
+        x: (-1.0, 1.0),
+        y: (-1.0, 1.0),
+    };
+
+    /// The picture less the strip at the right edge where the colour legend, its title and
+    /// ticks are drawn (the app's view and [`super::overlay`]: up to 15 % of the width), and
+    /// the line of the frame's time and the warnings at the bottom and top (5 %): the model is
+    /// framed beside them, not under them.
+    pub const BESIDE_LEGEND: Self = Self {
+        x: (-1.0, 0.70),
+        y: (-0.90, 0.90),
+    };
+
+    fn centre(self) -> glam::Vec2 {
+        glam::Vec2::new(0.5 * (self.x.0 + self.x.1), 0.5 * (self.y.0 + self.y.1))
+    }
+
+    fn half_size(self) -> glam::Vec2 {
+        glam::Vec2::new(
+            (0.5 * (self.x.1 - self.x.0)).max(0.05),
+            (0.5 * (self.y.1 - self.y.0)).max(0.05),
+        )
+    }
+}
+
 /// An orbit camera about a target point.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct OrbitCamera {
@@ -109,6 +151,13 @@ impl OrbitCamera {
     /// keeps them all within 92 % of the frame of aspect `aspect` (width / height). Fitting the
     /// points themselves, not their box, lets the subject fill the picture in every view.
     pub fn fit_points(view: View, points: &[V3], aspect: f32) -> Self {
+        Self::fit_points_within(view, points, aspect, FitFrame::FULL)
+    }
+
+    /// [`OrbitCamera::fit_points`] into the part `frame` of the picture (e.g.
+    /// [`FitFrame::BESIDE_LEGEND`]: the legend's strip left free): the points' image is centred
+    /// in it and fills 92 % of its tighter side.
+    pub fn fit_points_within(view: View, points: &[V3], aspect: f32, frame: FitFrame) -> Self {
         let (yaw, pitch) = view.angles();
         let fov_y = 30f32.to_radians();
         let aspect = aspect.clamp(0.2, 5.0);
@@ -148,8 +197,9 @@ impl OrbitCamera {
                 nlo = nlo.min(n);
                 nhi = nhi.max(n);
             }
-            // Re-centre: move the target across the view by the image's offset.
-            let mid = (nlo + nhi) * 0.5;
+            // Re-centre: move the target across the view by the image's offset from the
+            // frame's centre.
+            let mid = (nlo + nhi) * 0.5 - frame.centre();
             let eye = cam.eye();
             let fwd = (V3::from(cam.target) - eye).normalize_or(V3::NEG_Y);
             let right = fwd.cross(V3::Z).normalize_or(V3::X);
@@ -157,7 +207,7 @@ impl OrbitCamera {
             let half_h = cam.distance * half_y.tan();
             let shift = right * mid.x * half_h * aspect + up * mid.y * half_h;
             cam.target = (V3::from(cam.target) + shift).to_array();
-            let extent = ((nhi - nlo) * 0.5).max_element();
+            let extent = ((nhi - nlo) * 0.5 / frame.half_size()).max_element();
             if !extent.is_finite() || extent <= 0.0 {
                 break;
             }
@@ -212,8 +262,58 @@ impl OrbitCamera {
     /// Zoom by a factor (> 1 moves away).
     pub fn zoom(&mut self, factor: f32) {
         if factor.is_finite() && factor > 0.0 {
-            self.distance = (self.distance * factor).clamp(0.1, 20.0);
+            self.distance = (self.distance * factor).clamp(MIN_DISTANCE, MAX_DISTANCE);
         }
+    }
+
+    /// Dolly by `factor` (> 1 moves away) towards the point under pixel (x, y) of a `width` ×
+    /// `height` image: the point of the plane through the target facing the eye that the pixel
+    /// shows stays under it (zoom at the cursor). Target and eye move along the line through
+    /// that point, so the view turns no more than a plain zoom does.
+    pub fn zoom_at(&mut self, factor: f32, x: f32, y: f32, width: f32, height: f32) {
+        if !(factor.is_finite() && factor > 0.0) {
+            return;
+        }
+        let factor =
+            (self.distance * factor).clamp(MIN_DISTANCE, MAX_DISTANCE) / self.distance.max(1e-6);
+        let Some(p) = self.on_target_plane(x, y, width, height) else {
+            self.zoom(factor);
+            return;
+        };
+        // The cursor's point p stays where it is on the screen when target and distance scale
+        // about it by the same factor (similar triangles through the eye).
+        let target = V3::from(self.target);
+        self.target = (p + (target - p) * factor).to_array();
+        self.distance *= factor;
+    }
+
+    /// Pan: move the target (and the eye with it) across the view so that what was under pixel
+    /// (x0, y0) is under (x1, y1) (a `width` × `height` image), on the plane through the target
+    /// facing the eye.
+    pub fn pan(&mut self, from: (f32, f32), to: (f32, f32), width: f32, height: f32) {
+        let (Some(a), Some(b)) = (
+            self.on_target_plane(from.0, from.1, width, height),
+            self.on_target_plane(to.0, to.1, width, height),
+        ) else {
+            return;
+        };
+        let target = V3::from(self.target) - (b - a);
+        if target.is_finite() {
+            self.target = target.to_array();
+        }
+    }
+
+    /// Where the ray through pixel (x, y) meets the plane through the target facing the eye.
+    fn on_target_plane(&self, x: f32, y: f32, width: f32, height: f32) -> Option<V3> {
+        let (o, d) = self.ray(x, y, width, height);
+        let target = V3::from(self.target);
+        let normal = (target - self.eye()).normalize_or(V3::NEG_Y);
+        let denom = d.dot(normal);
+        if denom.abs() < 1e-6 {
+            return None;
+        }
+        let p = o + d * ((target - o).dot(normal) / denom);
+        p.is_finite().then_some(p)
     }
 
     /// The ray through pixel (x, y) of a `width` × `height` image (origin top left): (origin,
@@ -273,6 +373,72 @@ mod tests {
         // p lies on the ray.
         let t = (p - o).dot(d);
         assert!((o + d * t).distance(p) < 1e-4);
+    }
+
+    /// Zoom at the cursor: the point under the cursor (on the plane through the target) stays
+    /// under it while the eye comes closer; a plain zoom would move it towards the centre.
+    #[test]
+    fn zoom_at_keeps_the_point_under_the_cursor() {
+        let (w, h) = (800.0, 600.0);
+        let mut c = OrbitCamera::default();
+        let (cx, cy) = (620.0, 150.0);
+        let p = c.on_target_plane(cx, cy, w, h).expect("on the plane");
+        let before = c.distance;
+        c.zoom_at(0.5, cx, cy, w, h);
+        assert!((c.distance - 0.5 * before).abs() < 1e-5);
+        let (x, y, visible) = c.project(p, w, h);
+        assert!(
+            visible && (x - cx).abs() < 0.5 && (y - cy).abs() < 0.5,
+            "{x} {y}"
+        );
+        // The far clamp: zooming far out stops at the limit, and the cursor's point stays.
+        c.zoom_at(1e6, cx, cy, w, h);
+        assert!((c.distance - MAX_DISTANCE).abs() < 1e-3);
+        let (x, y, _) = c.project(p, w, h);
+        assert!((x - cx).abs() < 1.0 && (y - cy).abs() < 1.0, "{x} {y}");
+    }
+
+    /// Pan: what was under one pixel is under the other; the view does not turn.
+    #[test]
+    fn pan_moves_what_is_under_the_pointer_with_it() {
+        let (w, h) = (800.0, 600.0);
+        let mut c = OrbitCamera::default();
+        let p = c.on_target_plane(300.0, 200.0, w, h).expect("on the plane");
+        let (yaw, pitch, distance) = (c.yaw, c.pitch, c.distance);
+        c.pan((300.0, 200.0), (360.0, 260.0), w, h);
+        let (x, y, _) = c.project(p, w, h);
+        assert!(
+            (x - 360.0).abs() < 0.5 && (y - 260.0).abs() < 0.5,
+            "{x} {y}"
+        );
+        assert_eq!((c.yaw, c.pitch, c.distance), (yaw, pitch, distance));
+    }
+
+    /// Fitted beside the legend: the points' image keeps out of the legend's strip at the
+    /// right edge.
+    #[test]
+    fn fit_beside_the_legend_leaves_its_strip_free() {
+        let (lo, hi) = (V3::new(-0.2, -0.3, 0.0), V3::new(0.6, 0.7, 1.0));
+        let corners: Vec<V3> = (0..8)
+            .map(|c| {
+                V3::new(
+                    if c & 1 == 0 { lo.x } else { hi.x },
+                    if c & 2 == 0 { lo.y } else { hi.y },
+                    if c & 4 == 0 { lo.z } else { hi.z },
+                )
+            })
+            .collect();
+        for view in View::ALL {
+            let c = OrbitCamera::fit_points_within(view, &corners, 1.6, FitFrame::BESIDE_LEGEND);
+            let xs: Vec<f32> = corners
+                .iter()
+                .map(|p| c.project(*p, 1600.0, 1000.0).0)
+                .collect();
+            let right = xs.iter().copied().fold(f32::MIN, f32::max);
+            let left = xs.iter().copied().fold(f32::MAX, f32::min);
+            assert!(right <= 0.85 * 1600.0 + 1.0, "{view:?}: {right}");
+            assert!(left >= 0.0, "{view:?}: {left}");
+        }
     }
 
     #[test]

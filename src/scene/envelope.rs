@@ -12,7 +12,7 @@ use std::sync::Arc;
 
 use glam::{Mat4, Vec3 as V3};
 
-use super::camera::{OrbitCamera, View};
+use super::camera::{FitFrame, OrbitCamera, View};
 use super::colormap::{Colormap, ColourRange, Rgba};
 use super::mesh;
 use super::types::{v, Flags, Item, ItemId, ItemKind, Scene, Shape, UNSOLVED};
@@ -213,7 +213,7 @@ pub fn add_envelope(
                 }
             }
         }
-        scene.camera = OrbitCamera::fit_points(named, &pts, aspect);
+        scene.camera = OrbitCamera::fit_points_within(named, &pts, aspect, FitFrame::BESIDE_LEGEND);
     }
 }
 

@@ -16,9 +16,9 @@ use super::mesh::{self, Mesh};
 use super::muscle_tube::{muscle_radius, muscle_tube};
 use super::trial::muscle_value;
 use super::types::{
-    mat4, v, Flags, Item, ItemId, ItemKind, Label, Legend, SceneOptions, SceneSource, Shape,
-    ATTACH_INSERTION, ATTACH_ORIGIN, BONE, CONE, CONTACT, CONTEXT_BONE, HAND_FORCE, HIGHLIGHT,
-    JOINT, LOAD, MOMENT_ARM_COLOURS, TARGET, UNSOLVED, WRAP,
+    mat4, v, Flags, Item, ItemId, ItemKind, Label, LabelKind, Legend, SceneOptions, SceneSource,
+    Shape, ATTACH_INSERTION, ATTACH_ORIGIN, BONE, CONE, CONTACT, CONTEXT_BONE, HAND_FORCE,
+    HIGHLIGHT, JOINT, LOAD, MOMENT_ARM_COLOURS, TARGET, UNSOLVED, WRAP,
 };
 use crate::equilibrium::glenoid_frame;
 use crate::model::asset::{Bone, WrapKind};
@@ -131,6 +131,7 @@ pub(super) fn muscles(
 ) {
     let m = src.model;
     let geo = &src.evaluation.geometry[f];
+    let named = most_loaded(src, f, solved, options);
     for (i, el) in m.elements.iter().enumerate() {
         let Some(path) = geo.paths.get(i) else {
             continue;
@@ -154,7 +155,8 @@ pub(super) fn muscles(
         let mesh = muscle_tube(m, geo, path, radius);
         let id = ItemId(100 + el.number as u32);
         let mid = path.points.get(path.points.len() / 2).map(|p| v(p.p));
-        if let (Some(mid), true) = (mid, options.labels || highlighted) {
+        let rank = named.iter().position(|&k| k == i);
+        if let (Some(mid), true) = (mid, rank.is_some() || highlighted) {
             // The highlighted muscle's label gives its force too.
             let text = if highlighted && (!needs_solution || solved) {
                 let nmfp = muscle_value(src, ColourSource::NormalisedForce, f, i);
@@ -172,6 +174,11 @@ pub(super) fn muscles(
                 text,
                 anchor: mid.to_array(),
                 item: id,
+                kind: if highlighted {
+                    LabelKind::Highlight
+                } else {
+                    LabelKind::Muscle
+                },
             });
         }
         if highlighted {
@@ -356,6 +363,22 @@ pub(super) fn hand_load(src: &SceneSource, geo: &GeometryFrame, out: &mut ItemLi
         .flags
         .overlay = true;
     }
+}
+
+/// The elements (0-based) View ▸ Muscle labels names in frame `f`: with `options.labels`, the
+/// [`SceneOptions::label_count`] carrying the largest share of their capacity (nMFP, eq 4.2)
+/// in a solved frame, most loaded first, leaving out those carrying nothing; in an unsolved
+/// frame none (no element is loaded). Without `options.labels`, none.
+fn most_loaded(src: &SceneSource, f: usize, solved: bool, options: &SceneOptions) -> Vec<usize> {
+    if !options.labels || !solved {
+        return Vec::new();
+    }
+    let n = src.model.elements.len();
+    let load = |i: usize| muscle_value(src, ColourSource::NormalisedForce, f, i);
+    let mut order: Vec<usize> = (0..n).filter(|&i| load(i) > 1e-4).collect();
+    order.sort_by(|&a, &b| load(b).total_cmp(&load(a)).then(a.cmp(&b)));
+    order.truncate(options.label_count);
+    order
 }
 
 /// The muscle colour legend for `range` (SI unit of the source), in the display unit.

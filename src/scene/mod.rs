@@ -39,16 +39,17 @@ mod trial;
 mod types;
 
 pub use anatomy::BoneStyle;
-pub use camera::{OrbitCamera, View};
+pub use camera::{FitFrame, OrbitCamera, View};
 pub use colormap::{Colormap, ColourRange, ColourSource, Rgba};
 pub use mesh::Mesh;
 pub use trial::{
-    default_range, frame_at_time, muscle_value, trial_bounds, trial_points, trial_points_of_poses,
+    default_range, frame_at_time, framing_points, muscle_value, trial_bounds, trial_points,
+    trial_points_of_poses,
 };
 
 pub use types::{
-    BoneMeshes, Flags, Item, ItemId, ItemKind, Label, Legend, Scene, SceneError, SceneOptions,
-    SceneSource, Shape, BONE, HIGHLIGHT, UNSOLVED,
+    BoneMeshes, Flags, Item, ItemId, ItemKind, Label, LabelKind, Legend, Scene, SceneError,
+    SceneOptions, SceneSource, Shape, BONE, DEFAULT_LABEL_COUNT, HIGHLIGHT, UNSOLVED,
 };
 
 use items::ItemList;
@@ -117,7 +118,12 @@ pub fn build(src: &SceneSource, f: usize, options: &SceneOptions) -> Result<Scen
     out.finish();
 
     let camera = options.camera.unwrap_or_else(|| {
-        OrbitCamera::fit_points(options.view, &trial_points(src), options.aspect)
+        OrbitCamera::fit_points_within(
+            options.view,
+            &trial_points(src),
+            options.aspect,
+            options.fit_frame,
+        )
     });
     Ok(Scene {
         items: out.items,

@@ -196,3 +196,50 @@ fn points_of<'a>(
     }
     out
 }
+
+/// The points a camera that must hold still is framed on (the app's view): the trial's points
+/// ([`trial_points`]), the context meshes (the skull and jaw, so that the head is never cut
+/// off), and the grip and elbow of the arm in the postures of its usual range with the trial's
+/// first torso — hanging, raised 90° in the frontal plane and forward, and overhead, the elbow
+/// straight — so that posing the arm anywhere in that range keeps the hand in the picture and
+/// the camera never has to re-frame as the posture changes (issue 33 item 6).
+pub fn framing_points(src: &SceneSource) -> Vec<V3> {
+    let mut out = trial_points(src);
+    let m = src.model;
+    let e = src.evaluation;
+    if let Some(first) = e.geometry.first() {
+        for (bone, mesh) in src.bones.context() {
+            if let Some((lo, hi)) = mesh.bounds() {
+                let pose = super::types::mat4(first.poses.get(*bone));
+                for c in 0..8 {
+                    let p = V3::new(
+                        if c & 1 == 0 { lo.x } else { hi.x },
+                        if c & 2 == 0 { lo.y } else { hi.y },
+                        if c & 4 == 0 { lo.z } else { hi.z },
+                    );
+                    out.push(pose.transform_point3(p));
+                }
+            }
+        }
+    }
+    let torso = e
+        .postures
+        .first()
+        .map(|p| p.torso())
+        .unwrap_or_else(|| crate::model::geometry::Posture::hanging().torso());
+    let grip = m.landmark(Bone::Hand, "grip").unwrap_or_default();
+    let ejc = m.landmark(Bone::Humerus, "EJC").unwrap_or_default();
+    // (plane, elevation) [deg]: hanging, abducted, flexed, overhead.
+    for (plane, elevation) in [(0.0, 0.0), (0.0, 90.0), (90.0, 90.0), (90.0, 170.0)] {
+        let posture = crate::model::geometry::Posture {
+            humerus: crate::math::Euler321::from_degrees(plane, elevation - 90.0, 0.0),
+            elbow_flexion: 0.0,
+            ..crate::model::geometry::Posture::hanging()
+        }
+        .with_torso(torso);
+        let (poses, _, _) = m.pose(&posture);
+        out.push(v(poses.get(Bone::Hand).apply(&grip)));
+        out.push(v(poses.get(Bone::Humerus).apply(&ejc)));
+    }
+    out
+}

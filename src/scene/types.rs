@@ -7,7 +7,7 @@ use glam::{Mat4, Vec3 as V3};
 
 use super::anatomy::{self, BoneStyle};
 use super::bones;
-use super::camera::{OrbitCamera, View};
+use super::camera::{FitFrame, OrbitCamera, View};
 use super::colormap::{Colormap, ColourRange, ColourSource, Rgba};
 use super::mesh::Mesh;
 use crate::model::asset::Bone;
@@ -109,6 +109,10 @@ pub struct Item {
     pub value: Option<f64>,
 }
 
+/// How many muscles View ▸ Muscle labels names by default: the most loaded six, so that the
+/// labels stay readable round the shoulder, where every element runs.
+pub const DEFAULT_LABEL_COUNT: usize = 6;
+
 /// A text label anchored at a lab point.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Label {
@@ -118,6 +122,20 @@ pub struct Label {
     pub anchor: [f32; 3],
     /// The item it names.
     pub item: ItemId,
+    /// What it is, which decides who gives way where labels would overlap.
+    pub kind: LabelKind,
+}
+
+/// What a label names, in the order labels are placed: where two would overlap, the later one
+/// moves, and a muscle's label that finds no free place is left out ([`super::overlay::place_labels`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum LabelKind {
+    /// The highlighted (hovered or selected) muscle, with its force.
+    Highlight,
+    /// A drawing aid's value (the moment arm).
+    Aid,
+    /// One of the most loaded muscles (View ▸ Muscle labels), most loaded first.
+    Muscle,
 }
 
 /// The colour legend.
@@ -162,6 +180,12 @@ pub struct SceneOptions {
     pub camera: Option<OrbitCamera>,
     /// Image aspect (width / height) the default camera is fitted for.
     pub aspect: f32,
+    /// The part of the picture the default camera frames the model in (by default beside the
+    /// legend's strip, so that the legend never covers the model).
+    pub fit_frame: FitFrame,
+    /// With [`SceneOptions::labels`]: how many muscles are labelled, the most loaded first
+    /// (the highlighted one always is).
+    pub label_count: usize,
     /// The muscle to emphasise (Appendix F number).
     pub highlight: Option<usize>,
     /// Per-element colour overrides (Appendix F number, sRGB) — for tests and teaching.
@@ -189,6 +213,8 @@ impl Default for SceneOptions {
             view: View::Oblique,
             camera: None,
             aspect: 16.0 / 9.0,
+            fit_frame: FitFrame::BESIDE_LEGEND,
+            label_count: DEFAULT_LABEL_COUNT,
             highlight: None,
             colour_overrides: Vec::new(),
             muscle_width: 1.0,

@@ -124,13 +124,64 @@ impl ArmChain {
 
     /// Humerus orientation in the thorax frame putting the grip along `u` (unit) at flexion θ.
     pub(crate) fn humerus_rot(&self, theta: f64, u: &Vec3) -> Rot {
-        let a = self.grip_at(theta).normalize();
-        let z = Vec3::z();
-        let b = (z - a * z.dot(&a)).normalize();
-        let n = swivel_axis(u);
+        self.humerus_rot_about(theta, u, &swivel_axis(u))
+    }
+
+    /// [`ArmChain::humerus_rot`] with the elbow flexion axis (its component normal to u)
+    /// along `n` instead of the swivel rule's.
+    fn humerus_rot_about(&self, theta: f64, u: &Vec3, n: &Vec3) -> Rot {
+        let (a, b) = self.reach_frame(theta);
+        let n = n.normalize();
         let from = Rot::from_columns(&[a, b, a.cross(&b)]);
         let to = Rot::from_columns(&[*u, n, u.cross(&n)]);
         to * from.transpose()
+    }
+
+    /// In the humerus frame at flexion θ: the unit vector GH → grip and the flexion axis z's
+    /// component normal to it (unit).
+    fn reach_frame(&self, theta: f64) -> (Vec3, Vec3) {
+        let a = self.grip_at(theta).normalize();
+        let z = Vec3::z();
+        (a, (z - a * z.dot(&a)).normalize())
+    }
+}
+
+/// The elbow flexion axis for a reach along `u` that continues `start`'s arm (thorax frame):
+/// `start`'s reach direction u₀ and flexion axis n₀ (normal to u₀), n₀ carried to u by the
+/// least rotation that takes u₀ onto u (Rodrigues, as [`swivel_axis`] carries its reference),
+/// made normal to u. The arm's plane turns no more than the reach direction does, so the swivel
+/// the user posed is kept; `None` where u is opposite to u₀.
+fn continued_axis(chain: &ArmChain, start: &Posture, u: &Vec3) -> Option<Vec3> {
+    let r0 = start.humerus.to_rot();
+    let (a, b) = chain.reach_frame(start.elbow_flexion);
+    let (u0, n0) = (r0 * a, r0 * b);
+    let v = u0.cross(u);
+    let c = u0.dot(u);
+    if c <= -1.0 + 1e-6 {
+        return None;
+    }
+    let n = n0 + v.cross(&n0) + v.cross(&v.cross(&n0)) / (1.0 + c);
+    let n = n - u * n.dot(u);
+    (n.norm() > 1e-9).then(|| n.normalize())
+}
+
+/// How the humerus is turned about the reach direction: by the swivel rule, or continuing a
+/// posture's swivel.
+#[derive(Clone, Copy)]
+enum Swivel<'a> {
+    Rule,
+    From(&'a Posture),
+}
+
+impl ArmChain {
+    fn humerus_rot_by(&self, theta: f64, u: &Vec3, swivel: Swivel) -> Rot {
+        match swivel {
+            Swivel::Rule => self.humerus_rot(theta, u),
+            Swivel::From(p) => match continued_axis(self, p, u) {
+                Some(n) => self.humerus_rot_about(theta, u, &n),
+                None => self.humerus_rot(theta, u),
+            },
+        }
     }
 }
 
@@ -158,6 +209,32 @@ pub fn solve_arm_from(
     torso: Torso,
     start: &Posture,
 ) -> Option<ArmSolution> {
+    solve_arm_with(model, target, torso, start, Swivel::Rule)
+}
+
+/// The posture that puts the grip at `target` [m] (lab) with the smallest change from `start`
+/// (the app's hand drag, issue 33 item 7): the elbow flexion the distance asks for, and the
+/// arm's plane carried from `start`'s by the least rotation of the reach direction instead of
+/// being set by the swivel rule — so a posture the user set (any axial rotation) is continued
+/// rather than replaced by the rule's, which turned the humerus by up to 100° on the first
+/// step of a drag. `torso` and `start`'s forearm rotation are kept. `None` as for
+/// [`solve_arm`].
+pub fn solve_arm_continuing(
+    model: &Model,
+    target: &Vec3,
+    torso: Torso,
+    start: &Posture,
+) -> Option<ArmSolution> {
+    solve_arm_with(model, target, torso, start, Swivel::From(start))
+}
+
+fn solve_arm_with(
+    model: &Model,
+    target: &Vec3,
+    torso: Torso,
+    start: &Posture,
+    swivel: Swivel,
+) -> Option<ArmSolution> {
     let chain = ArmChain::of(model);
     let thorax = model.thorax_pose(&torso);
     let to_thorax = thorax.rot.transpose();
@@ -174,7 +251,7 @@ pub fn solve_arm_from(
             }
         });
         let u = w.normalize();
-        let r = chain.humerus_rot(theta, &u);
+        let r = chain.humerus_rot_by(theta, &u, swivel);
         // α is defined except at the gimbal lock (arm straight up or down): there the hint
         // (the reach direction's azimuth in the thorax frame) keeps it a function of u.
         Some(Posture {
@@ -236,7 +313,7 @@ pub fn solve_arm_from(
     if error_m >= IK_TOLERANCE_M && !misses {
         // Near full extension θ(GH) turns so fast that GH iterations cycle: solve for θ
         // instead (below).
-        if let Some(p) = solve_by_flexion(model, &chain, target, &to_thorax, &base, gh) {
+        if let Some(p) = solve_by_flexion(model, &chain, target, &to_thorax, &base, gh, swivel) {
             posture = p;
             error_m = (grip_position(model, &posture) - target).norm();
         }
@@ -246,6 +323,7 @@ pub fn solve_arm_from(
 
 /// The arm posture with elbow flexion θ pointing the grip at `target` from its own GH (the
 /// GH fixed point for a fixed θ, a strong contraction), and that GH.
+#[allow(clippy::too_many_arguments)] // the chain, the target, the thorax, the posture and how it swivels
 fn arm_at_flexion(
     model: &Model,
     chain: &ArmChain,
@@ -254,11 +332,12 @@ fn arm_at_flexion(
     base: &Posture,
     mut gh: Vec3,
     theta: f64,
+    swivel: Swivel,
 ) -> (Posture, Vec3) {
     let mut posture = *base;
     for _ in 0..30 {
         let u = (to_thorax * (target - gh)).normalize();
-        let r = chain.humerus_rot(theta, &u);
+        let r = chain.humerus_rot_by(theta, &u, swivel);
         posture = Posture {
             humerus: Euler321::from_rot_near(&r, u.y.atan2(u.x)),
             elbow_flexion: theta,
@@ -283,10 +362,11 @@ fn solve_by_flexion(
     to_thorax: &Rot,
     base: &Posture,
     gh0: Vec3,
+    swivel: Swivel,
 ) -> Option<Posture> {
     let mut gh = gh0;
     let mut f = |theta: f64| {
-        let (p, g) = arm_at_flexion(model, chain, target, to_thorax, base, gh, theta);
+        let (p, g) = arm_at_flexion(model, chain, target, to_thorax, base, gh, theta, swivel);
         gh = g;
         ((target - g).norm() - chain.reach(theta), p)
     };

@@ -26,7 +26,8 @@ pub mod trial;
 pub mod types;
 
 pub use arm::{
-    grip_position, solve_arm, solve_arm_from, swivel_axis, swivel_out, SWIVEL_OUT_MAX_DEG,
+    grip_position, solve_arm, solve_arm_continuing, solve_arm_from, swivel_axis, swivel_out,
+    SWIVEL_OUT_MAX_DEG,
 };
 pub use grid::{dissertation_targets, grid_targets, DISSERTATION_LOADS_PCT};
 pub use landmarks::{landmark_motion, MOTION_LANDMARKS};
