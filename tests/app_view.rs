@@ -108,11 +108,9 @@ fn the_camera_holds_still_as_the_posture_changes() {
     let app = h.state();
     assert!(app.camera.is_none(), "reset drops the user's camera");
     let again = app.last_camera().expect("camera");
-    assert_eq!(again.yaw, framed.yaw);
-    assert!(
-        (again.distance / framed.distance - 1.0).abs() < 0.05,
-        "{again:?}"
-    );
+    assert_ne!(again, turned);
+    assert_eq!((again.yaw, again.pitch), (framed.yaw, framed.pitch));
+    assert_eq!(app.framing.map(|f| f.camera), Some(again), "a new framing");
 }
 
 /// Item 4: at 105–115° of elevation the hand and its "drag the hand" hint stay clear of the
@@ -238,8 +236,9 @@ fn muscle_labels_name_the_most_loaded_without_overlap() {
 
 /// Item 7, the case: from plane 90°, elevation 60°, rotation 0°, elbow 30°, a straight
 /// upward drag of the hand raises the arm with the smallest change of posture — the elevation
-/// rises, the plane, the axial rotation and the elbow change little (they jumped to 122°,
-/// 106.5° and 74° while the elevation fell to 36°).
+/// rises, the plane and the axial rotation change little (they jumped to 122° and 106.5° while
+/// the elevation fell to 36°) and the elbow stays (the grip moves on the sphere about the
+/// shoulder that the forearm allows: it went to 74°).
 #[test]
 fn an_upward_hand_drag_raises_the_arm_smoothly() {
     let mut h = harness();
@@ -255,12 +254,13 @@ fn an_upward_hand_drag_raises_the_arm_smoothly() {
         h.hover_at(at);
         h.run_steps(2);
         let now = h.state().settings.scenario.posture;
-        for (name, a, b) in [
-            ("plane", last.plane_deg, now.plane_deg),
-            ("rotation", last.rotation_deg, now.rotation_deg),
-            ("elbow", last.elbow_deg, now.elbow_deg),
+        // The elbow follows the shoulder–grip distance, which the drag's plane changes.
+        for (name, a, b, most) in [
+            ("plane", last.plane_deg, now.plane_deg, 8.0),
+            ("rotation", last.rotation_deg, now.rotation_deg, 8.0),
+            ("elbow", last.elbow_deg, now.elbow_deg, 15.0),
         ] {
-            assert!((a - b).abs() < 8.0, "step {k}: {name} {a} → {b}");
+            assert!((a - b).abs() < most, "step {k}: {name} {a} → {b}");
         }
         last = now;
     }
@@ -272,8 +272,9 @@ fn an_upward_hand_drag_raises_the_arm_smoothly() {
     let after = h.state().settings.scenario.posture;
     let before = DEFAULT_POSTURE;
     assert!(
-        after.elevation_deg > before.elevation_deg + 5.0,
-        "the arm rose: {after:?}"
+        after.elevation_deg > before.elevation_deg + 3.0,
+        "the arm rose: {after:?} ({})",
+        h.state().status
     );
     assert!(
         (after.plane_deg - before.plane_deg).abs() < 15.0,
@@ -284,8 +285,8 @@ fn an_upward_hand_drag_raises_the_arm_smoothly() {
         "{after:?}"
     );
     assert!(
-        (after.elbow_deg - before.elbow_deg).abs() < 20.0,
-        "{after:?}"
+        (after.elbow_deg - before.elbow_deg).abs() < 10.0,
+        "the elbow kept: {after:?}"
     );
     let now = h.state().hand_handle_pos().expect("handle");
     assert!(

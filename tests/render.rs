@@ -140,7 +140,13 @@ fn golden_envelope() {
 fn changing_one_muscle_colour_fails_the_comparison() {
     let mut gpu = offscreen();
     let (p, e) = scenes::reach("male-mean", 0.0, 35.0, 85.0, 25.0);
-    let base = hold_image(&mut gpu, &p, &e, view(View::Oblique));
+    // Framed on the whole picture (not beside the legend): the tolerance is checked on the
+    // model as large as the image allows, as before the legend's strip was kept free.
+    let oblique = SceneOptions {
+        fit_frame: shoulderlab::scene::FitFrame::FULL,
+        ..view(View::Oblique)
+    };
+    let base = hold_image(&mut gpu, &p, &e, oblique.clone());
     let mut caught = 0;
     let mut visible = 0;
     let mut counts = Vec::new();
@@ -151,7 +157,7 @@ fn changing_one_muscle_colour_fails_the_comparison() {
             &e,
             SceneOptions {
                 colour_overrides: vec![(n, [1.0, 0.0, 0.0, 1.0])],
-                ..view(View::Oblique)
+                ..oblique.clone()
             },
         );
         let diff = base

@@ -200,11 +200,42 @@ impl ShoulderApp {
             let denom = d.dot(drag.normal);
             if denom.abs() > 1e-6 {
                 let t = (drag.origin - o).dot(drag.normal) / denom;
-                let at = o + d * t;
+                let on_plane = o + d * t;
+                let at = self.on_reach_sphere(o, d, on_plane).unwrap_or(on_plane);
                 self.move_hand_to(Vec3::new(at.x as f64, at.y as f64, at.z as f64));
             }
         }
         true
+    }
+
+    /// The point under the pointer (the ray `o` + t `d`) that needs the smallest change of
+    /// posture (issue 33 item 7, D74): where the ray meets the sphere about GH through the grip
+    /// (the elbow kept), the meeting point nearer `near` (the drag plane's point); past the
+    /// sphere's outline, the ray's point nearest GH (the elbow straightens only as far as the
+    /// pointer asks). `None` without a posture being edited.
+    fn on_reach_sphere(&self, o: V3, d: V3, near: V3) -> Option<V3> {
+        let c = self.current.as_ref()?;
+        let posture = self.settings.scenario.posture.posture();
+        let gh = c
+            .model
+            .pose(&posture)
+            .0
+            .get(crate::model::asset::Bone::Humerus)
+            .origin;
+        let gh = V3::new(gh.x as f32, gh.y as f32, gh.z as f32);
+        let r = self.edited_grip()?.distance(gh);
+        let closest = (gh - o).dot(d);
+        let miss2 = (o + d * closest).distance_squared(gh);
+        if miss2 >= r * r {
+            return Some(o + d * closest);
+        }
+        let half = (r * r - miss2).sqrt();
+        let (a, b) = (o + d * (closest - half), o + d * (closest + half));
+        Some(if a.distance(near) <= b.distance(near) {
+            a
+        } else {
+            b
+        })
     }
 
     /// Re-pose the arm so that the grip is at `target` [m] (lab) by the reach IK continuing the
@@ -224,7 +255,8 @@ impl ShoulderApp {
             self.status = "the hand cannot reach there".into();
             return false;
         };
-        if let Err((joint, v)) = within_ranges(&sol.posture) {
+        if let Err((joint, v)) = within_ranges(&sol.posture).or_else(|e| no_farther_out(e, &start))
+        {
             self.status = format!(
                 "there the {joint} would be {v:.0}°, outside the joint ranges the reach \
                  synthesis keeps to"
@@ -239,6 +271,28 @@ impl ShoulderApp {
         s.posture = on_slider_steps(angles);
         self.set_scenario(s);
         true
+    }
+}
+
+/// A posture outside the reach synthesis' joint ranges at `joint` (angle `v` [deg]) is still
+/// taken by the hand drag when the posture it starts from is as far outside or farther (the
+/// app's default posture, rotation 0° at 60° of flexion, is 90° of internal rotation, past the
+/// 70° the synthesis keeps to): the drag may keep or lessen what the user set, not add to it.
+fn no_farther_out(
+    (joint, v): (&'static str, f64),
+    start: &crate::model::geometry::Posture,
+) -> Result<(), (&'static str, f64)> {
+    use crate::motion::reach::{axial_rotation, AXIAL_ROTATION_RANGE_DEG, ELBOW_RANGE_DEG};
+    let (range, before) = match joint {
+        "rotation" => (AXIAL_ROTATION_RANGE_DEG, axial_rotation(start).to_degrees()),
+        "elbow" => (ELBOW_RANGE_DEG, start.elbow_flexion.to_degrees()),
+        _ => return Err((joint, v)),
+    };
+    let out = |x: f64| (range.0 - x).max(x - range.1).max(0.0);
+    if out(v) <= out(before) + 1e-6 {
+        Ok(())
+    } else {
+        Err((joint, v))
     }
 }
 

@@ -141,9 +141,18 @@ impl ShoulderApp {
             stability_multiplier: s.scenario.theta,
             first_frame: 0,
         };
-        let now = self.framing_for(&src, aspect);
-        if self.framing.is_none_or(|f| !f.serves(&now)) {
-            self.framing = Some(now);
+        let envelope = self.envelope.show && self.envelope.result.is_some();
+        let serves = self.framing.is_some_and(|f| {
+            f.serves(&Framing {
+                view: self.settings.view,
+                scale: src.model.scale,
+                envelope,
+                aspect,
+                ..f
+            })
+        });
+        if !serves {
+            self.framing = Some(self.framing_for(&src, aspect));
         }
     }
 

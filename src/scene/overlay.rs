@@ -561,14 +561,14 @@ mod tests {
         }
     }
 
-    /// Fifteen labels anchored at one point (the muscles round the shoulder): the placed ones
+    /// Forty labels anchored at one point (the muscles round the shoulder): the placed ones
     /// overlap neither each other nor the kept-out area; the highlighted one is always placed,
     /// first, and muscles without a free place are left out.
     #[test]
     fn labels_at_one_point_are_placed_without_overlap() {
         let camera = OrbitCamera::default();
         let anchor = camera.target;
-        let mut labels: Vec<Label> = (0..15)
+        let mut labels: Vec<Label> = (0..40)
             .map(|k| Label {
                 text: format!("muscle element number {k}"),
                 anchor,
@@ -591,7 +591,7 @@ mod tests {
             &mut |t| PixelFont.measure(t, 10.0),
             &keep_out,
         );
-        assert_eq!(placed[0].index, 15, "the highlighted label first");
+        assert_eq!(placed[0].index, 40, "the highlighted label first");
         assert!(
             placed.len() > 4 && placed.len() < labels.len(),
             "{}",
