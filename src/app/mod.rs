@@ -92,8 +92,11 @@ pub struct ShoulderApp {
     /// The File menu: the desktop's file dialog (open, or save the view's PNG) and the export
     /// image size.
     pub files: FileMenu,
-    /// Camera (orbit/zoom by the user); None: fitted to the trial.
+    /// Camera (orbit/zoom by the user); None: the framed one ([`ShoulderApp::framing`]).
     pub camera: Option<scene::OrbitCamera>,
+    /// The camera the view was framed with, fitted once and kept as the posture and the trial
+    /// change (`view::Framing`); `reset_view` frames again.
+    pub framing: Option<view::Framing>,
     /// Show solve times in the status line (off for reproducible snapshots).
     pub show_timings: bool,
     /// The reach envelope: its controls, the one being computed, the last result.
@@ -195,6 +198,7 @@ impl ShoulderApp {
             help: false,
             files: FileMenu::default(),
             camera: None,
+            framing: None,
             show_timings: true,
             envelope: envelope::EnvelopeState::new(),
             viewport_rect: None,

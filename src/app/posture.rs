@@ -13,7 +13,7 @@ use super::state::HandDrag;
 use super::ShoulderApp;
 use crate::math::Vec3;
 use crate::model::geometry::Model;
-use crate::motion::reach::{grip_position, solve_arm_from, within_ranges};
+use crate::motion::reach::{grip_position, solve_arm_continuing, within_ranges};
 use crate::scenario::posture::ANGLE_FIELDS;
 use crate::scenario::{Mode, PostureAngles, Scenario};
 use crate::scene::Scene;
@@ -239,14 +239,45 @@ impl ShoulderApp {
             let denom = d.dot(drag.normal);
             if denom.abs() > 1e-6 {
                 let t = (drag.origin - o).dot(drag.normal) / denom;
-                let at = o + d * t;
+                let on_plane = o + d * t;
+                let at = self.on_reach_sphere(o, d, on_plane).unwrap_or(on_plane);
                 self.move_hand_to(Vec3::new(at.x as f64, at.y as f64, at.z as f64));
             }
         }
         true
     }
 
-    /// Re-pose the arm so that the grip is at `target` [m] (lab) by the reach IK, from the
+    /// The point under the pointer (the ray `o` + t `d`) that needs the smallest change of
+    /// posture (issue 33 item 7, D74): where the ray meets the sphere about GH through the grip
+    /// (the elbow kept), the meeting point nearer `near` (the drag plane's point); past the
+    /// sphere's outline, the ray's point nearest GH (the elbow straightens only as far as the
+    /// pointer asks). `None` without a posture being edited.
+    fn on_reach_sphere(&self, o: V3, d: V3, near: V3) -> Option<V3> {
+        let c = self.current.as_ref()?;
+        let posture = self.settings.scenario.posture.posture();
+        let gh = c
+            .model
+            .pose(&posture)
+            .0
+            .get(crate::model::asset::Bone::Humerus)
+            .origin;
+        let gh = V3::new(gh.x as f32, gh.y as f32, gh.z as f32);
+        let r = self.edited_grip()?.distance(gh);
+        let closest = (gh - o).dot(d);
+        let miss2 = (o + d * closest).distance_squared(gh);
+        if miss2 >= r * r {
+            return Some(o + d * closest);
+        }
+        let half = (r * r - miss2).sqrt();
+        let (a, b) = (o + d * (closest - half), o + d * (closest + half));
+        Some(if a.distance(near) <= b.distance(near) {
+            a
+        } else {
+            b
+        })
+    }
+
+    /// Re-pose the arm so that the grip is at `target` [m] (lab) by the reach IK continuing the
     /// posture being edited (its torso lean and forearm rotation kept); a point the arm cannot
     /// reach, a posture outside the joint ranges the reach synthesis keeps to (elbow, clinical
     /// axial rotation, torso: [`within_ranges`]) or outside the sliders' ranges leaves the
@@ -257,11 +288,14 @@ impl ShoulderApp {
             return false;
         };
         let start = s.posture.posture();
-        let Some(sol) = solve_arm_from(&model, &target, start.torso(), &start) else {
+        // The smallest change of posture that puts the grip there: the swivel the posture has
+        // is continued, not replaced by the reach synthesis' rule (issue 33 item 7).
+        let Some(sol) = solve_arm_continuing(&model, &target, start.torso(), &start) else {
             self.status = "the hand cannot reach there".into();
             return false;
         };
-        if let Err((joint, v)) = within_ranges(&sol.posture) {
+        if let Err((joint, v)) = within_ranges(&sol.posture).or_else(|e| no_farther_out(e, &start))
+        {
             self.status = format!(
                 "there the {joint} would be {v:.0}°, outside the joint ranges the reach \
                  synthesis keeps to"
@@ -279,14 +313,43 @@ impl ShoulderApp {
     }
 }
 
+/// A posture outside the reach synthesis' joint ranges at `joint` (angle `v` [deg]) is still
+/// taken by the hand drag when the posture it starts from is as far outside or farther (the
+/// app's default posture, rotation 0° at 60° of flexion, is 90° of internal rotation, past the
+/// 70° the synthesis keeps to): the drag may keep or lessen what the user set, not add to it.
+fn no_farther_out(
+    (joint, v): (&'static str, f64),
+    start: &crate::model::geometry::Posture,
+) -> Result<(), (&'static str, f64)> {
+    use crate::motion::reach::{axial_rotation, AXIAL_ROTATION_RANGE_DEG, ELBOW_RANGE_DEG};
+    let (range, before) = match joint {
+        "rotation" => (AXIAL_ROTATION_RANGE_DEG, axial_rotation(start).to_degrees()),
+        "elbow" => (ELBOW_RANGE_DEG, start.elbow_flexion.to_degrees()),
+        _ => return Err((joint, v)),
+    };
+    let out = |x: f64| (range.0 - x).max(x - range.1).max(0.0);
+    if out(v) <= out(before) + 1e-6 {
+        Ok(())
+    } else {
+        Err((joint, v))
+    }
+}
+
 /// Where a lab point lands on the screen over the view [points].
 fn project(scene: &Scene, rect: egui::Rect, p: V3) -> Option<egui::Pos2> {
     let (x, y, visible) = scene.camera.project(p, rect.width(), rect.height());
     visible.then(|| rect.min + egui::vec2(x, y))
 }
 
-/// The handle over the view: a ring at the grip, filled while dragged.
-pub(super) fn paint_handle(painter: &egui::Painter, at: egui::Pos2, dragging: bool) {
+/// The handle over the view: a ring at the grip, filled while dragged, and its hint on the
+/// side (right, else left) where it covers none of `taken` (the legend, the warnings).
+/// Returns the rectangle the handle and its hint take.
+pub(super) fn paint_handle(
+    painter: &egui::Painter,
+    at: egui::Pos2,
+    dragging: bool,
+    taken: &[egui::Rect],
+) -> egui::Rect {
     let ring = Color32::from_rgb(230, 120, 20);
     let fill = if dragging {
         ring
@@ -294,11 +357,27 @@ pub(super) fn paint_handle(painter: &egui::Painter, at: egui::Pos2, dragging: bo
         Color32::from_white_alpha(160)
     };
     painter.circle(at, HANDLE_RADIUS, fill, egui::Stroke::new(2.5, ring));
-    painter.text(
-        at + egui::vec2(HANDLE_RADIUS + 4.0, 0.0),
-        egui::Align2::LEFT_CENTER,
-        "drag the hand",
+    let ink = Color32::from_rgb(150, 70, 10);
+    let galley = painter.layout_no_wrap(
+        "drag the hand".into(),
         egui::FontId::proportional(11.0),
-        Color32::from_rgb(150, 70, 10),
+        ink,
     );
+    let gap = HANDLE_RADIUS + 4.0;
+    let right = egui::Align2::LEFT_CENTER.anchor_size(at + egui::vec2(gap, 0.0), galley.size());
+    let left = egui::Align2::RIGHT_CENTER.anchor_size(at - egui::vec2(gap, 0.0), galley.size());
+    let clear = |r: &egui::Rect| {
+        painter.clip_rect().contains_rect(*r) && !taken.iter().any(|t| t.intersects(*r))
+    };
+    let hint = if clear(&right) || !clear(&left) {
+        right
+    } else {
+        left
+    };
+    painter.rect_filled(hint.expand(2.0), 3.0, Color32::from_white_alpha(200));
+    painter.galley(hint.min, galley, ink);
+    hint.union(egui::Rect::from_center_size(
+        at,
+        egui::Vec2::splat(2.0 * HANDLE_RADIUS + 4.0),
+    ))
 }
