@@ -159,9 +159,13 @@ fn the_envelope_surface_does_not_zoom_the_view_out() {
         };
         app.envelope.level = 3.0;
     }
+    // The left panel scrolls (the envelope's section is below the fold): bring it into view.
+    h.get_by_label("Compute").scroll_to_me();
+    h.run_steps(3);
     h.get_by_label("Compute").click();
     h.run_steps(2);
     assert!(h.state_mut().wait_for_envelope(SOLVE), "finished");
+    assert!(h.state().envelope.result.is_some(), "computed");
     h.run_steps(3);
     let without = h.state().last_camera().expect("camera");
     h.state_mut().envelope.surface = true;
