@@ -269,6 +269,10 @@ fn an_upward_hand_drag_raises_the_arm_smoothly() {
         last = now;
     }
     let to = handle + egui::vec2(0.0, -48.0);
+    // The last move's solve in before the drop, so that the status line the snapshot shows
+    // does not depend on which of the two came last.
+    assert!(h.state_mut().wait_for_solve(SOLVE));
+    h.run_steps(2);
     h.drop_at(to);
     h.run_steps(2);
     assert!(h.state_mut().wait_for_solve(SOLVE));
