@@ -236,7 +236,7 @@ async function clickAt(page, x, y) {
 }
 // Open the File menu and wait until it is drawn.
 // View ▸ "Anatomical bones (DAS4 meshes)" in the open View menu.
-const VIEW_ANATOMICAL = [90, 182];
+const VIEW_ANATOMICAL = [120, 209];
 async function fileMenu(page) {
   await clickAt(page, 19, 12);
   await page.waitForTimeout(300);
@@ -598,19 +598,22 @@ for (const mode of modes) {
         exportedView.bone > 1000 && exportedView.viridis > 100,
       `${exported.width}×${exported.height}, ${exportedView.bone} bone px, ${exportedView.viridis} viridis px`);
 
-    // 7. View ▸ Anatomical bones off and on again (menu positions as for the File menu).
-    // (A click in the menu closes it: it is opened for each.)
-    const toggleAnatomical = async (shot) => {
-      await clickAt(page, 56, 12); // View
-      await page.waitForTimeout(300);
-      await frames(page, 3);
-      if (shot) await page.screenshot({ path: join(outDir, `${mode.name}-view-menu.png`) });
+    // 7. View ▸ Anatomical bones off and on again (menu positions as for the File menu). The
+    // View menu stays open while its checkboxes are used: it is opened once, the box clicked
+    // twice, and the menu closed with Escape.
+    await clickAt(page, 56, 12); // View
+    await page.waitForTimeout(300);
+    await frames(page, 3);
+    await page.screenshot({ path: join(outDir, `${mode.name}-view-menu.png`) });
+    const toggleAnatomical = async () => {
       await clickAt(page, VIEW_ANATOMICAL[0], VIEW_ANATOMICAL[1]);
       await frames(page, 3);
       return (await state(page)).bones;
     };
-    const off = await toggleAnatomical(true);
-    const on = await toggleAnatomical(false);
+    const off = await toggleAnatomical();
+    const on = await toggleAnatomical();
+    await page.keyboard.press("Escape");
+    await frames(page, 3);
     check(`${mode.name}: View ▸ Anatomical bones turns them off and on`, off === "procedural" && on === "anatomical",
       `off: ${off}, on: ${on}`);
 
@@ -843,7 +846,10 @@ if (!only || only.includes("touch")) {
     await page.waitForFunction(() => window.shoulderlab_state?.bones === "anatomical", null, { timeout: 30_000 });
     await frames(page, 3);
     const fitted = analyse(decodePng(await page.screenshot({ path: join(outDir, "touch-1024x768-fitted.png") })), vp);
-    check("touch: at 1024×768 the view shows the bones and muscles", fitted.bone > 300 && fitted.viridis > 50,
+    // (At 1024×768 the view is some 260 px wide beside the plots, and the camera, framed once,
+    // holds the arm's whole range (docs/model.md D73): the skeleton covers about a third of its
+    // width, some 200 ivory pixels.)
+    check("touch: at 1024×768 the view shows the bones and muscles", fitted.bone > 100 && fitted.viridis > 50,
       `${fitted.bone} bone px, ${fitted.viridis} viridis px`);
     const cdp = await context.newCDPSession(page);
     const cx = (vp[0] + vp[2]) / 2;
