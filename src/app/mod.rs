@@ -95,8 +95,8 @@ pub struct ShoulderApp {
     /// Camera (orbit/zoom by the user); None: the framed one ([`ShoulderApp::framing`]).
     pub camera: Option<scene::OrbitCamera>,
     /// The camera the view was framed with, fitted once and kept as the posture and the trial
-    /// change (`view::Framing`); `reset_view` frames again.
-    pub framing: Option<view::Framing>,
+    /// change (`state::Framing`); `reset_view` frames again.
+    pub framing: Option<state::Framing>,
     /// Show solve times in the status line (off for reproducible snapshots).
     pub show_timings: bool,
     /// The reach envelope: its controls, the one being computed, the last result.

@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 
 use crate::scenario::Scenario;
-use crate::scene::{BoneStyle, ColourSource, View};
+use crate::scene::{BoneStyle, ColourSource, OrbitCamera, View};
 
 /// Settings remembered between runs.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -468,5 +468,33 @@ mod tests {
         scenario.remove("posture");
         let back: Settings = serde_json::from_value(json).expect("reads");
         assert_eq!(back, Settings::default());
+    }
+}
+
+/// The camera the view was framed with and what it was framed for: a framing is kept until
+/// one of these changes (`app::view`'s module docs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Framing {
+    /// The framed camera.
+    pub camera: OrbitCamera,
+    /// The named view it looks from.
+    pub(super) view: View,
+    /// The subject's scale factor.
+    pub(super) scale: f64,
+    /// Whether the envelope was shown.
+    pub(super) envelope: bool,
+    /// The view's aspect (width / height) it was fitted for.
+    pub(super) aspect: f32,
+}
+
+impl Framing {
+    /// Whether this framing still serves a view of `aspect` for `other`'s settings: the same
+    /// named view, subject and envelope, and an aspect within 20 % (a panel that appears
+    /// does not re-frame the view).
+    pub(super) fn serves(&self, other: &Framing) -> bool {
+        self.view == other.view
+            && self.scale == other.scale
+            && self.envelope == other.envelope
+            && (self.aspect / other.aspect - 1.0).abs() < 0.2
     }
 }

@@ -14,38 +14,11 @@
 
 use egui::Color32;
 
+use super::state::Framing;
 use super::ShoulderApp;
 use crate::model::asset::ELEMENT_NAMES;
 use crate::scene::overlay::{place_labels, wrap_text, Area};
-use crate::scene::{ItemKind, OrbitCamera, SceneSource, View};
-
-/// The camera the view was framed with and what it was framed for: a framing is kept until
-/// one of these changes (module docs).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Framing {
-    /// The framed camera.
-    pub camera: OrbitCamera,
-    /// The named view it looks from.
-    view: View,
-    /// The subject's scale factor.
-    scale: f64,
-    /// Whether the envelope was shown.
-    envelope: bool,
-    /// The view's aspect (width / height) it was fitted for.
-    aspect: f32,
-}
-
-impl Framing {
-    /// Whether this framing still serves a view of `aspect` for `other`'s settings: the same
-    /// named view, subject and envelope, and an aspect within 20 % (a panel that appears
-    /// does not re-frame the view).
-    fn serves(&self, other: &Framing) -> bool {
-        self.view == other.view
-            && self.scale == other.scale
-            && self.envelope == other.envelope
-            && (self.aspect / other.aspect - 1.0).abs() < 0.2
-    }
-}
+use crate::scene::{ItemKind, OrbitCamera, SceneSource};
 
 impl ShoulderApp {
     /// How many times the 3D view has been drawn (None without a GPU): a frame whose picture
