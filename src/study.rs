@@ -194,6 +194,83 @@ pub fn population_subjects(n: usize, seed: u64, sex: PopulationSex) -> Vec<Subje
     }
 }
 
+/// A sampled subject the body-segment regressions refuse (docs/model.md §3.1, D15), left out of
+/// a population's study: percent capable counts such subjects out the same way
+/// ([`crate::pipeline::capable::CapableShare::excluded`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LeftOut {
+    /// The subject as sampled.
+    pub subject: Subject,
+    /// The regressions' refusal, in words.
+    pub reason: String,
+}
+
+/// Why the body-segment regressions of a default trial refuse `subject` (D15), if they do.
+/// Cheap (no motion, no solve): every subject of a study is checked before anything is solved.
+pub fn bsp_refusal(subject: &Subject) -> Option<crate::dynamics::BspError> {
+    use crate::dynamics::{BodySegmentParameters, DynamicsOptions, SegmentLengths};
+    // The regressions need only sex, stature and mass; the lengths (which de Leva's radii of
+    // gyration use) are proportions of stature near the arm's (Drillis & Contini's 0.186,
+    // 0.146, 0.108), valid for every stature the subject check accepts.
+    let lengths = SegmentLengths {
+        upper_arm_m: 0.186 * subject.stature_m,
+        forearm_m: 0.146 * subject.stature_m,
+        hand_m: 0.108 * subject.stature_m,
+    };
+    BodySegmentParameters::new(subject, DynamicsOptions::default().bsp, &lengths).err()
+}
+
+/// [`population_subjects`] split into the subjects a study can run and those the body-segment
+/// regressions refuse ([`LeftOut`]), each in the sample's order. The split is the same in every
+/// shard, so the conditions' order is too.
+pub fn population_for_study(
+    n: usize,
+    seed: u64,
+    sex: PopulationSex,
+) -> (Vec<Subject>, Vec<LeftOut>) {
+    let mut kept = Vec::with_capacity(n);
+    let mut left_out = Vec::new();
+    for subject in population_subjects(n, seed, sex) {
+        match bsp_refusal(&subject) {
+            None => kept.push(subject),
+            Some(e) => left_out.push(LeftOut {
+                subject,
+                reason: e.to_string(),
+            }),
+        }
+    }
+    (kept, left_out)
+}
+
+/// One sentence on the subjects a population's study left out (empty when none was): how
+/// many, why, and the first few by name and measures.
+pub fn left_out_note(sampled: usize, left_out: &[LeftOut]) -> String {
+    if left_out.is_empty() {
+        return String::new();
+    }
+    let named: Vec<String> = left_out
+        .iter()
+        .take(5)
+        .map(|l| {
+            format!(
+                "{} ({:.3} m, {:.1} kg)",
+                l.subject.name, l.subject.stature_m, l.subject.mass_kg
+            )
+        })
+        .collect();
+    let more = if left_out.len() > named.len() {
+        ", …"
+    } else {
+        ""
+    };
+    format!(
+        "{} of {sampled} sampled subjects left out: the body-segment regressions refuse their \
+         stature and mass (docs/model.md D15; percent capable counts them out too): {}{more}",
+        left_out.len(),
+        named.join(", ")
+    )
+}
+
 /// The `subjects` of a [`StudySpec`] for a sampled population.
 pub fn population_label(n: usize, seed: u64, sex: PopulationSex) -> String {
     format!(
@@ -239,6 +316,15 @@ pub fn dissertation_study_shard(
     on_trial: &(dyn Fn() + Sync),
 ) -> Result<Vec<Vec<String>>, PipelineError> {
     let targets = dissertation_targets();
+    // A subject the body-segment regressions refuse would fail only when its first trial is
+    // solved, after the others' work: refused before anything is solved.
+    for s in subjects {
+        if let Some(e) = bsp_refusal(s) {
+            return Err(PipelineError::Dynamics(
+                crate::dynamics::DynamicsError::Bsp(e),
+            ));
+        }
+    }
     // (subject, target, the conditions of this job in the shard: (load %, ϑ)).
     type Job<'a> = (&'a Subject, Target, Vec<(f64, f64)>);
     let mut jobs: Vec<Job<'_>> = Vec::new();

@@ -13,6 +13,7 @@ use egui::accesskit::Role;
 use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use shoulderlab::app::platform::BrowserError;
+use shoulderlab::app::state::PlotAxis;
 use shoulderlab::app::ShoulderApp;
 use shoulderlab::model::bone_mesh::DEFAULT_BONE_MESHES;
 use shoulderlab::motion::reach::{grip_position, max_reach};
@@ -1317,6 +1318,36 @@ fn a_measured_joint_force_is_drawn_on_the_contact_plot() {
         h.state().measured.as_ref().map(|m| m.source.as_str()),
         Some("implant.csv")
     );
+}
+
+/// The muscle and contact-force plots against a joint angle (issue 31 item 5): the choice is
+/// the app's setting, the plots' axis names it, the cursor stays the shown frame, and a
+/// measured force is drawn at the trial's elevation at each of its times.
+#[test]
+fn the_force_plots_can_be_drawn_against_arm_elevation() {
+    let mut h = harness();
+    let mut csv = String::from("time_s,fx_n,fy_n,fz_n\n");
+    for k in 0..=70 {
+        let t = k as f64 * 0.1;
+        csv.push_str(&format!("{t:.1},{},100,-50\n", 300.0 + 20.0 * t));
+    }
+    h.state_mut()
+        .open_measured_force_bytes("implant.csv", csv.as_bytes());
+    h.state_mut().settings.plot_x = PlotAxis::Elevation;
+    h.state_mut().set_time(3.5);
+    h.run_steps(3);
+    assert!(h.state().error.is_none(), "{:?}", h.state().error);
+    assert!(
+        h.query_all_by_value("x: humerus elevation [°]").count() > 0,
+        "the plots' axis choice is shown"
+    );
+    // The timeline's cursor is where it was (the torque plot keeps time).
+    assert!((h.state().playback.time_s - 3.5).abs() < 0.05);
+    h.snapshot("app_plots_against_elevation");
+    h.state_mut().settings.plot_x = PlotAxis::Time;
+    h.run_steps(2);
+    assert_eq!(h.query_all_by_value("x: humerus elevation [°]").count(), 0);
+    assert!(h.query_all_by_value("x: time [s]").count() > 0);
 }
 
 /// At a projector's 1024 × 768 the plots' column is not cut: posture mode's table, its

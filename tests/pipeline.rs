@@ -704,3 +704,58 @@ fn a_window_evaluated_alone_equals_the_same_frames_of_the_whole_trial() {
         assert_eq!(p, &g.poses);
     }
 }
+
+/// A sampled population's study leaves out the subjects the body-segment regressions refuse
+/// (D15), and says so; a study given such a subject refuses it before solving anything. (A
+/// 1 000-subject study, seed 1, ran 23 minutes and then failed on `male-pop-…` at 1.459 m and
+/// 131.5 kg, writing nothing.)
+#[test]
+fn a_population_study_leaves_out_the_subjects_the_regressions_refuse_before_solving() {
+    use shoulderlab::study::{
+        bsp_refusal, dissertation_study, left_out_note, population_for_study, population_subjects,
+        PopulationSex,
+    };
+    let sampled = population_subjects(1000, 1, PopulationSex::Both);
+    let (kept, left_out) = population_for_study(1000, 1, PopulationSex::Both);
+    assert_eq!(kept.len() + left_out.len(), 1000);
+    assert!(
+        !left_out.is_empty(),
+        "seed 1 samples subjects the regressions refuse"
+    );
+    assert!(left_out.len() < 20, "{} left out", left_out.len());
+    assert!(left_out.iter().all(|l| bsp_refusal(&l.subject).is_some()));
+    assert!(kept.iter().all(|s| bsp_refusal(s).is_none()));
+    // In the sample's order, each subject once.
+    let order: Vec<&str> = sampled.iter().map(|s| s.name.as_str()).collect();
+    let kept_order: Vec<&str> = kept.iter().map(|s| s.name.as_str()).collect();
+    let expected: Vec<&str> = order
+        .iter()
+        .copied()
+        .filter(|n| !left_out.iter().any(|l| l.subject.name == *n))
+        .collect();
+    assert_eq!(kept_order, expected);
+    let note = left_out_note(1000, &left_out);
+    assert!(
+        note.starts_with(&format!(
+            "{} of 1000 sampled subjects left out",
+            left_out.len()
+        )) && note.contains(&left_out[0].subject.name),
+        "{note}"
+    );
+    assert_eq!(left_out_note(1000, &[]), "");
+    // Given to a study, a refused subject fails it before any trial is solved.
+    let trials = std::sync::atomic::AtomicUsize::new(0);
+    let people = vec![kept[0].clone(), left_out[0].subject.clone()];
+    let err = dissertation_study(
+        &people,
+        &[1.0],
+        shoulderlab::dynamics::HandForce::ZERO,
+        shoulderlab::solve::SolverKind::default(),
+        &|| {
+            trials.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        },
+    )
+    .expect_err("refused");
+    assert!(err.to_string().contains("body segment"), "{err}");
+    assert_eq!(trials.load(std::sync::atomic::Ordering::Relaxed), 0);
+}

@@ -234,6 +234,12 @@ async function clickAt(page, x, y) {
   await page.mouse.click(x, y);
   await frames(page, 3);
 }
+// The File menu's rows (y, in CSS pixels at the page's 1400×850 and egui's default scale; read
+// off the screenshot of the open menu): open a motion or scenario file, open a measured joint
+// force, back to the synthesized reach, then below the separator the tables' download, the
+// scenario's download, the image size and the PNG's download. While a measured force is shown,
+// "Hide the measured joint force" takes Back's row and pushes the rest one row down.
+const FILE_MENU = { open: 39, measured: 62, back: 85, csv: 117, scenario: 140, size: 163, png: 186 };
 // Open the File menu and wait until it is drawn.
 // View ▸ "Anatomical bones (DAS4 meshes)" in the open View menu.
 const VIEW_ANATOMICAL = [120, 209];
@@ -563,7 +569,7 @@ for (const mode of modes) {
     await fileMenu(page);
     const [chooser] = await Promise.all([
       page.waitForEvent("filechooser", { timeout: 10_000 }),
-      clickAt(page, 72, 39), // Open motion file…
+      clickAt(page, 72, FILE_MENU.open), // Open motion or scenario file…
     ]);
     await chooser.setFiles(join(here, "e2e", trc));
     s = await waitSolved(page, solvedBefore, 120_000, `s.file === "${trc}"`);
@@ -571,11 +577,36 @@ for (const mode of modes) {
     await frames(page, 3);
     await page.screenshot({ path: join(outDir, `${mode.name}-trc.png`) });
 
+    // 5b. File ▸ Open a measured joint force… opens the same picker; the file it gives is read
+    // as the implant's force and drawn on the contact plot (not opened as a motion).
+    await fileMenu(page);
+    const [forceChooser] = await Promise.all([
+      page.waitForEvent("filechooser", { timeout: 10_000 }),
+      clickAt(page, 90, FILE_MENU.measured), // Open a measured joint force…
+    ]);
+    let forceCsv = "time_s,fx_n,fy_n,fz_n\n";
+    for (let k = 0; k <= 70; k++) forceCsv += `${(k / 10).toFixed(1)},${300 + 2 * k},100,-50\n`;
+    await forceChooser.setFiles({ name: "implant.csv", mimeType: "text/csv", buffer: Buffer.from(forceCsv) });
+    await page.waitForFunction(() => window.shoulderlab_state?.status?.startsWith("the measured GH force of implant.csv"),
+      null, { timeout: 30_000 }).catch(() => {});
+    s = await state(page);
+    check(`${mode.name}: a measured joint force from the file picker is drawn, the trial kept`,
+      s.status.startsWith("the measured GH force of implant.csv") && s.error === null && s.file === trc,
+      `status "${s.status}", error ${s.error}, file ${s.file}`);
+    await frames(page, 3);
+    await page.screenshot({ path: join(outDir, `${mode.name}-measured-force.png`) });
+    // File ▸ Hide the measured joint force (the row below "Open a measured joint force…" while
+    // one is shown): the menu's rows are then as before for the downloads below.
+    await fileMenu(page);
+    await page.screenshot({ path: join(outDir, `${mode.name}-file-menu-measured.png`) });
+    await clickAt(page, 90, FILE_MENU.back); // Hide the measured joint force (in Back's row)
+    await frames(page, 3);
+
     // 6. Exports arrive as downloads: the tables of the trial shown, and a PNG of the view.
     const downloads = [];
     page.on("download", (d) => downloads.push(d));
     await fileMenu(page);
-    await clickAt(page, 100, 94); // Download CSV, JSON and STO
+    await clickAt(page, 100, FILE_MENU.csv); // Download CSV, JSON and STO
     await page.waitForFunction(() => window.shoulderlab_state?.status?.startsWith("downloaded"), null, { timeout: 10_000 });
     for (let k = 0; k < 50 && downloads.length < 3; k++) await page.waitForTimeout(100);
     const got = {};
@@ -588,7 +619,7 @@ for (const mode of modes) {
     await fileMenu(page);
     const [png] = await Promise.all([
       page.waitForEvent("download", { timeout: 60_000 }),
-      clickAt(page, 94, 163), // Download PNG of the view (below the scenario's download and the image size)
+      clickAt(page, 94, FILE_MENU.png), // Download PNG of the view
     ]);
     await png.saveAs(join(outDir, `${mode.name}-download.png`));
     const exported = decodePng(readFileSync(await png.path()));

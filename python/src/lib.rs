@@ -35,8 +35,8 @@ use shoulderlab::scenario::{
     parse_alpha_c, parse_objective, parse_solver, subject_preset, HandForce, Load, Scenario as Sc,
 };
 use shoulderlab::study::{
-    dissertation_condition_count, dissertation_study_shard, merge_parts, part_table,
-    population_label, population_subjects, table, PopulationSex, Shard, StudySpec,
+    dissertation_condition_count, dissertation_study_shard, left_out_note, merge_parts, part_table,
+    population_for_study, population_label, table, PopulationSex, Shard, StudySpec,
 };
 
 pyo3::create_exception!(
@@ -1506,10 +1506,23 @@ fn study(
                     "population_sex {population_sex:?}: use both, male or female"
                 ))
             })?;
-            (
-                population_subjects(n, seed, sex),
-                population_label(n, seed, sex),
-            )
+            let (kept, left_out) = population_for_study(n, seed, sex);
+            if !left_out.is_empty() {
+                // As the command line's warning, a Python UserWarning.
+                let note = std::ffi::CString::new(left_out_note(n, &left_out)).unwrap_or_default();
+                PyErr::warn(
+                    py,
+                    py.get_type::<pyo3::exceptions::PyUserWarning>().as_any(),
+                    &note,
+                    1,
+                )?;
+            }
+            if kept.is_empty() {
+                return Err(ScenarioError::new_err(format!(
+                    "population = {n}: every sampled subject was left out"
+                )));
+            }
+            (kept, population_label(n, seed, sex))
         }
         (Some(_), None, None) => {
             return Err(ScenarioError::new_err(

@@ -29,7 +29,7 @@ use crate::math::{deg, Vec3};
 use crate::model::asset::{snake_case, Bone, ELEMENT_NAMES, N_ELEMENTS};
 use crate::model::geometry::{GeometryFrame, Model, Posture};
 
-use super::correlation::MuscleGroup;
+use super::correlation::{MuscleGroup, ALL_DELTOID, ALL_PECTORALIS_MAJOR, ALL_TRAPEZIUS};
 use super::muscle_names::muscle_from_name;
 
 /// The angle a sweep walks; the others are held.
@@ -245,7 +245,7 @@ pub const MUSCLE_GROUPS: [MuscleGroup; 12] = [
     },
     MuscleGroup {
         name: "pectoralis_major",
-        elements: &[5, 6],
+        elements: ALL_PECTORALIS_MAJOR.elements,
     },
     MuscleGroup {
         name: "rhomboids",
@@ -257,11 +257,11 @@ pub const MUSCLE_GROUPS: [MuscleGroup; 12] = [
     },
     MuscleGroup {
         name: "trapezius",
-        elements: &[16, 17, 18, 19],
+        elements: ALL_TRAPEZIUS.elements,
     },
     MuscleGroup {
         name: "deltoid",
-        elements: &[20, 21, 22],
+        elements: ALL_DELTOID.elements,
     },
     MuscleGroup {
         name: "infraspinatus",

@@ -31,6 +31,7 @@ impl ShoulderApp {
                     )
                     .clicked()
                 {
+                    self.files.picking_measured = false;
                     match self.platform.open_picker() {
                         Ok(Picker::OwnDialog) => {
                             let dir = std::env::current_dir().unwrap_or_else(|_| ".".into());
@@ -48,23 +49,32 @@ impl ShoulderApp {
                     }
                     ui.close();
                 }
-                    if HAS_FOLDERS
-                    && ui
+                    if ui
                         .button("Open a measured joint force…")
                         .on_hover_text(
                             "The GH force an instrumented implant measured (OrthoLoad text, or a \
-                             CSV time_s, fx_n, fy_n, fz_n), drawn dashed on the contact plot",
+                         CSV time_s, fx_n, fy_n, fz_n), drawn dashed on the contact plot",
                         )
                         .clicked()
-                {
-                    let dir = std::env::current_dir().unwrap_or_else(|_| ".".into());
-                    self.files.dialog = Some(FileDialog::new(
-                        DialogPurpose::MeasuredForce,
-                        dir,
-                        String::new(),
-                    ));
-                    ui.close();
-                }
+                    {
+                        if HAS_FOLDERS {
+                            let dir = std::env::current_dir().unwrap_or_else(|_| ".".into());
+                            self.files.dialog = Some(FileDialog::new(
+                                DialogPurpose::MeasuredForce,
+                                dir,
+                                String::new(),
+                            ));
+                        } else {
+                            // The browser's picker; the file it gives is read as a force.
+                            match self.platform.open_picker() {
+                                Ok(_) => self.files.picking_measured = true,
+                                Err(e) => {
+                                    self.error = Some(format!("cannot open the file picker: {e}"))
+                                }
+                            }
+                        }
+                        ui.close();
+                    }
                     if self.measured.is_some()
                         && ui.button("Hide the measured joint force").clicked()
                     {

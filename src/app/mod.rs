@@ -308,7 +308,9 @@ impl eframe::App for ShoulderApp {
         }
         for f in self.platform.take_picked(&ctx) {
             let scenario = crate::scenario::file::Format::of_path(f.name.as_ref()).is_some();
+            let measured = std::mem::take(&mut self.files.picking_measured);
             match f.bytes {
+                Ok(bytes) if measured => self.open_measured_force_bytes(&f.name, &bytes),
                 Ok(bytes) if scenario => self.open_scenario_bytes(&f.name, &bytes),
                 Ok(bytes) => self.open_motion_bytes(&f.name, &bytes),
                 Err(e) => self.error = Some(format!("cannot open the file: {e}")),

@@ -3,6 +3,9 @@
 //! the reference result (A when pinned, `compare`; else the previous result); the phase shading shared with the timeline, and the frames outside the
 //! exertion window (rest) greyed.
 //!
+//! The muscle and contact-force plots can take a joint angle for their x axis instead of time
+//! ([`PlotAxis`]: the GH force against arm elevation, as in-vivo studies plot it).
+//!
 //! A posture (posture mode) has no time series: its values are in [`super::posture_plots`].
 //!
 //! In: the shown and the previous result, the cursor. Out: the plots; a new cursor time when a
@@ -11,8 +14,10 @@
 use egui::{Color32, RichText};
 use egui_plot::{Line, Plot, PlotPoints, Polygon, VLine};
 
+use super::state::PlotAxis;
 use super::ShoulderApp;
 use crate::equilibrium::{AC, GH, SC, STABILITY_RATIOS};
+use crate::export::trial::joint_angles_deg;
 use crate::model::asset::ELEMENT_NAMES;
 use crate::motion::reach::Phase;
 use crate::pipeline::Evaluation;
@@ -70,11 +75,37 @@ pub(super) fn phase_spans(times: &[f64], phases: &[Phase]) -> Vec<(Phase, f64, f
     out
 }
 
-/// A plot's x–y points over a result's times.
-fn series(ev: &Evaluation, f: &dyn Fn(usize) -> f64) -> Vec<[f64; 2]> {
+/// A plot's x–y points over a result's frames, x its times or one of its joint angles.
+fn series(ev: &Evaluation, axis: PlotAxis, f: &dyn Fn(usize) -> f64) -> Vec<[f64; 2]> {
     (0..ev.times_s.len())
-        .map(|i| [ev.times_s[i], f(i)])
+        .map(|i| [x_of(ev, axis, i), f(i)])
         .collect()
+}
+
+/// Frame `i`'s value on `axis`: its time \[s\] or its joint angle \[deg\] (the frames CSV's,
+/// [`joint_angles_deg`]).
+pub(super) fn x_of(ev: &Evaluation, axis: PlotAxis, i: usize) -> f64 {
+    match axis.angle_index() {
+        None => ev.times_s[i],
+        Some(k) => joint_angles_deg(ev, i)[k].unwrap_or(f64::NAN),
+    }
+}
+
+/// The value on `axis` at time `t` \[s\], linear between the frames; `None` outside the trial.
+pub(super) fn x_at_time(ev: &Evaluation, axis: PlotAxis, t: f64) -> Option<f64> {
+    let ts = &ev.times_s;
+    let (first, last) = (*ts.first()?, *ts.last()?);
+    if !(first..=last).contains(&t) {
+        return None;
+    }
+    if ts.len() == 1 {
+        return Some(x_of(ev, axis, 0));
+    }
+    let j = ts.partition_point(|&x| x <= t).clamp(1, ts.len() - 1);
+    let (t0, t1) = (ts[j - 1], ts[j]);
+    let w = if t1 > t0 { (t - t0) / (t1 - t0) } else { 0.0 };
+    let (a, b) = (x_of(ev, axis, j - 1), x_of(ev, axis, j));
+    Some(a + w * (b - a))
 }
 
 /// The time-series plots' shared cursor: the shown result's phases shaded, the cursor drawn,
@@ -82,6 +113,8 @@ fn series(ev: &Evaluation, f: &dyn Fn(usize) -> f64) -> Vec<[f64; 2]> {
 struct CursorPlots<'a> {
     e: &'a Evaluation,
     cursor: f64,
+    /// The frame shown (the cursor's on a joint-angle axis).
+    frame: usize,
     height: f32,
     new_time: Option<f64>,
 }
@@ -113,25 +146,44 @@ const VALUE_AXIS_WIDTH: f32 = 46.0;
 impl CursorPlots<'_> {
     /// A time plot: the time axis in seconds with its ticks, the value axis as wide as the
     /// others', the same time range as the others; no legend over the curves (the names are
-    /// a line above, [`legend_line`]).
-    fn show(&mut self, ui: &mut egui::Ui, id: &str, build: &mut dyn FnMut(&mut egui_plot::PlotUi)) {
+    /// a line above, [`legend_line`]). On a joint-angle axis the x range is the angle's over
+    /// the trial, the cursor is drawn at the shown frame's angle and the phases are not shaded
+    /// (a time span is no span of an angle that goes up and down); a click there does not move
+    /// the cursor (the torque plot and the timeline do).
+    fn show(
+        &mut self,
+        ui: &mut egui::Ui,
+        id: &str,
+        axis: PlotAxis,
+        build: &mut dyn FnMut(&mut egui_plot::PlotUi),
+    ) {
         let (e, cursor) = (self.e, self.cursor);
         let (t0, t1) = (
             e.times_s.first().copied().unwrap_or(0.0),
             e.times_s.last().copied().unwrap_or(1.0),
         );
-        let plot = Plot::new(id)
+        let mut plot = Plot::new(id)
             .height(self.height)
             .allow_drag(false)
             .allow_scroll(false)
             .allow_zoom(false)
             .allow_boxed_zoom(false)
             .allow_double_click_reset(false)
-            .include_x(t0)
-            .include_x(t1)
             .y_axis_min_width(VALUE_AXIS_WIDTH)
-            .custom_x_axes(vec![time_axis("time [s]")]);
+            .custom_x_axes(vec![time_axis(axis.title())]);
+        if axis == PlotAxis::Time {
+            plot = plot.include_x(t0).include_x(t1);
+        }
+        let frame = self.frame.min(e.times_s.len().saturating_sub(1));
         let r = plot.show(ui, |p| {
+            if axis != PlotAxis::Time {
+                build(p);
+                if !e.times_s.is_empty() {
+                    let x = x_of(e, axis, frame);
+                    p.vline(VLine::new("", x).color(Color32::from_rgb(200, 40, 40)));
+                }
+                return None;
+            }
             if let Some(phases) = &e.phases {
                 for (ph, a, b) in phase_spans(&e.times_s, phases) {
                     if phase_colour(ph) != Color32::TRANSPARENT {
@@ -188,7 +240,9 @@ fn torque_lines(p: &mut egui_plot::PlotUi, e: &Evaluation, ghost: Ghost) {
         p.line(
             Line::new(
                 name,
-                series(ge, &|i| ge.dynamics.dynamic_loads[i].shoulder_torque_nm),
+                series(ge, PlotAxis::Time, &|i| {
+                    ge.dynamics.dynamic_loads[i].shoulder_torque_nm
+                }),
             )
             .color(GHOST),
         );
@@ -198,28 +252,40 @@ fn torque_lines(p: &mut egui_plot::PlotUi, e: &Evaluation, ghost: Ghost) {
         p.line(
             Line::new(
                 *name,
-                series(e, &|i| d.dynamic_loads[i].shoulder.moment_lab[k]),
+                series(e, PlotAxis::Time, &|i| {
+                    d.dynamic_loads[i].shoulder.moment_lab[k]
+                }),
             )
             .color(colour),
         );
         p.line(
-            Line::new("", series(e, &|i| d.static_loads[i].shoulder.moment_lab[k]))
-                .color(colour)
-                .width(0.5),
+            Line::new(
+                "",
+                series(e, PlotAxis::Time, &|i| {
+                    d.static_loads[i].shoulder.moment_lab[k]
+                }),
+            )
+            .color(colour)
+            .width(0.5),
         );
     }
     p.line(
         Line::new(
             "resultant",
-            series(e, &|i| d.dynamic_loads[i].shoulder_torque_nm),
+            series(e, PlotAxis::Time, &|i| {
+                d.dynamic_loads[i].shoulder_torque_nm
+            }),
         )
         .color(RESULTANT)
         .width(2.0),
     );
     p.line(
-        Line::new("", series(e, &|i| d.static_loads[i].shoulder_torque_nm))
-            .color(RESULTANT)
-            .width(0.7),
+        Line::new(
+            "",
+            series(e, PlotAxis::Time, &|i| d.static_loads[i].shoulder_torque_nm),
+        )
+        .color(RESULTANT)
+        .width(0.7),
     );
 }
 
@@ -230,6 +296,7 @@ fn muscle_lines(
     ghost: Ghost,
     chosen: &[usize],
     percent: bool,
+    axis: PlotAxis,
 ) {
     let value = |ev: &Evaluation, i: usize, k: usize| {
         let v = ev.frames[i].nmfp[k];
@@ -242,12 +309,12 @@ fn muscle_lines(
     for &k in chosen {
         if let Some((ge, _)) = ghost {
             // Unnamed: the ghost is said once, above the plot.
-            p.line(Line::new("", series(ge, &|i| value(ge, i, k))).color(GHOST));
+            p.line(Line::new("", series(ge, axis, &|i| value(ge, i, k))).color(GHOST));
         }
         p.line(
             Line::new(
                 format!("{} {}", k + 1, ELEMENT_NAMES[k]),
-                series(e, &|i| value(e, i, k)),
+                series(e, axis, &|i| value(e, i, k)),
             )
             .color(element_colour(k))
             .width(1.5),
@@ -281,6 +348,7 @@ fn contact_lines(
     e: &Evaluation,
     ghost: Ghost,
     measured: Option<&super::MeasuredForce>,
+    axis: PlotAxis,
 ) {
     let norm = |ev: &Evaluation, i: usize, a: usize| {
         let x = &ev.frames[i].x;
@@ -290,11 +358,32 @@ fn contact_lines(
         (x[a] * x[a] + x[a + 1] * x[a + 1] + x[a + 2] * x[a + 2]).sqrt()
     };
     if let Some((ge, name)) = ghost {
-        p.line(Line::new(format!("GH ({name})"), series(ge, &|i| norm(ge, i, GH))).color(GHOST));
+        p.line(
+            Line::new(
+                format!("GH ({name})"),
+                series(ge, axis, &|i| norm(ge, i, GH)),
+            )
+            .color(GHOST),
+        );
     }
     if let Some(m) = measured {
         // One line per run of samples: a missing sample is a gap, not a zero.
-        for (k, run) in m.runs().into_iter().enumerate() {
+        // On a joint-angle axis each sample goes to the trial's angle at its time (samples
+        // outside the trial are left out).
+        let runs: Vec<Vec<[f64; 2]>> = if axis == PlotAxis::Time {
+            m.runs()
+        } else {
+            m.runs()
+                .into_iter()
+                .map(|run| {
+                    run.into_iter()
+                        .filter_map(|[t, f]| x_at_time(e, axis, t).map(|x| [x, f]))
+                        .collect::<Vec<_>>()
+                })
+                .filter(|run| !run.is_empty())
+                .collect()
+        };
+        for (k, run) in runs.into_iter().enumerate() {
             let name = if k == 0 { "GH measured" } else { "" };
             p.line(
                 Line::new(name, run)
@@ -305,7 +394,9 @@ fn contact_lines(
         }
     }
     for (k, a) in [GH, AC, SC].into_iter().enumerate() {
-        p.line(Line::new(CONTACT_NAMES[k], series(e, &|i| norm(e, i, a))).color(AXIS_COLOURS[k]));
+        p.line(
+            Line::new(CONTACT_NAMES[k], series(e, axis, &|i| norm(e, i, a))).color(AXIS_COLOURS[k]),
+        );
     }
 }
 
@@ -440,9 +531,11 @@ impl ShoulderApp {
         let mut plots = CursorPlots {
             e,
             cursor: self.playback.time_s,
+            frame: self.frame().unwrap_or(0),
             height: h,
             new_time: None,
         };
+        let mut axis = self.settings.plot_x;
         let percent = self.settings.percent;
         let chosen: Vec<usize> = match self.selected {
             Some(n) => vec![n - 1],
@@ -478,7 +571,9 @@ impl ShoulderApp {
                     names.push((ghost_note[2..].to_string(), GHOST));
                 }
                 legend_line(ui, "", &names);
-                plots.show(ui, "torques", &mut |p| torque_lines(p, e, ghost));
+                plots.show(ui, "torques", PlotAxis::Time, &mut |p| {
+                    torque_lines(p, e, ghost)
+                });
                 ui.horizontal_wrapped(|ui| {
                     ui.label(if percent {
                         "muscle force [% of capacity]:"
@@ -498,9 +593,22 @@ impl ShoulderApp {
                         ui.label(RichText::new(&ghost_note[2..]).color(GHOST));
                     }
                     ui.checkbox(&mut to_percent, "%");
+                    egui::ComboBox::from_id_salt("plot x axis")
+                        .selected_text(format!("x: {}", axis.title()))
+                        .show_ui(ui, |ui| {
+                            for a in PlotAxis::ALL {
+                                ui.selectable_value(&mut axis, a, a.title());
+                            }
+                        })
+                        .response
+                        .on_hover_text(
+                            "The x axis of the muscle and contact-force plots: time, or a joint \
+                             angle of the trial (the frames CSV's), to read a force against arm \
+                             elevation as in-vivo studies report it",
+                        );
                 });
-                plots.show(ui, "muscles", &mut |p| {
-                    muscle_lines(p, e, ghost, &chosen, percent)
+                plots.show(ui, "muscles", axis, &mut |p| {
+                    muscle_lines(p, e, ghost, &chosen, percent, axis)
                 });
                 let mut names: Vec<(String, Color32)> = CONTACT_NAMES
                     .iter()
@@ -517,8 +625,8 @@ impl ShoulderApp {
                     names.push((format!("GH {}", &ghost_note[2..]), GHOST));
                 }
                 legend_line(ui, "joint contact force [N]:", &names);
-                plots.show(ui, "contacts", &mut |p| {
-                    contact_lines(p, e, ghost, measured)
+                plots.show(ui, "contacts", axis, &mut |p| {
+                    contact_lines(p, e, ghost, measured, axis)
                 });
                 ui.label(
                     "GH stability: the contact force's direction in the glenoid plane (shear / \
@@ -536,6 +644,7 @@ impl ShoulderApp {
                 );
             });
         self.settings.percent = to_percent;
+        self.settings.plot_x = axis;
         if let Some(x) = plots.new_time {
             self.set_time(x);
         }

@@ -45,6 +45,62 @@ pub struct Settings {
     /// Show the highlighted muscle's moment arm about GH as arrows.
     #[serde(default)]
     pub moment_arms: bool,
+    /// The x axis of the muscle and contact-force plots: time or a joint angle.
+    #[serde(default)]
+    pub plot_x: PlotAxis,
+}
+
+/// The x axis of the trial's muscle and contact-force plots: time, or one of the trial's joint
+/// angles, so that a force can be read against arm elevation as in-vivo studies report it
+/// (Bergmann et al. 2011 plot the GH force against elevation; issue 31 item 5). The angles are
+/// the frames CSV's ([`crate::export::trial::joint_angles_deg`]): the humerothoracic plane of
+/// elevation, elevation and axial rotation of the model's Euler sequence, and elbow flexion.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum PlotAxis {
+    /// Time [s] (the cursor's axis, shared with the torque plot).
+    #[default]
+    Time,
+    /// Humerothoracic elevation [deg].
+    Elevation,
+    /// Plane of elevation [deg].
+    Plane,
+    /// Humeral axial rotation [deg].
+    AxialRotation,
+    /// Elbow flexion [deg].
+    ElbowFlexion,
+}
+
+impl PlotAxis {
+    /// Every choice, in the order the menu lists them.
+    pub const ALL: [PlotAxis; 5] = [
+        PlotAxis::Time,
+        PlotAxis::Elevation,
+        PlotAxis::Plane,
+        PlotAxis::AxialRotation,
+        PlotAxis::ElbowFlexion,
+    ];
+
+    /// The axis' title with its unit.
+    pub fn title(self) -> &'static str {
+        match self {
+            PlotAxis::Time => "time [s]",
+            PlotAxis::Elevation => "humerus elevation [°]",
+            PlotAxis::Plane => "plane of elevation [°]",
+            PlotAxis::AxialRotation => "humerus axial rotation [°]",
+            PlotAxis::ElbowFlexion => "elbow flexion [°]",
+        }
+    }
+
+    /// Its index in [`crate::export::trial::joint_angles_deg`]; `None` for time.
+    pub fn angle_index(self) -> Option<usize> {
+        match self {
+            PlotAxis::Time => None,
+            PlotAxis::Plane => Some(0),
+            PlotAxis::Elevation => Some(1),
+            PlotAxis::AxialRotation => Some(2),
+            PlotAxis::ElbowFlexion => Some(3),
+        }
+    }
 }
 
 /// The default of view items that are on unless turned off.
@@ -94,6 +150,7 @@ impl Default for Settings {
             labels: false,
             attachments: false,
             moment_arms: false,
+            plot_x: PlotAxis::Time,
         }
     }
 }
@@ -312,6 +369,10 @@ pub struct FileMenu {
     pub export_size: [u32; 2],
     /// Where the PNG being rendered goes: (folder, name, replace an existing file).
     pub(super) png_target: Option<(PathBuf, String, bool)>,
+    /// The browser's file picker was opened for a measured joint force (not a motion or
+    /// scenario file): the next file it gives is read as one. Opening the picker for a motion
+    /// file clears it, so a cancelled pick does not turn the next motion file into a force.
+    pub(super) picking_measured: bool,
 }
 
 impl Default for FileMenu {
@@ -320,6 +381,7 @@ impl Default for FileMenu {
             dialog: None,
             export_size: [1920, 1080],
             png_target: None,
+            picking_measured: false,
         }
     }
 }
@@ -421,6 +483,28 @@ pub enum MuscleSort {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn each_plot_axis_is_the_frames_csv_column_of_its_name() {
+        use crate::export::trial::JOINT_ANGLE_COLUMNS;
+        let named = [
+            (PlotAxis::Plane, "humerus_plane_of_elevation_deg"),
+            (PlotAxis::Elevation, "humerus_elevation_deg"),
+            (PlotAxis::AxialRotation, "humerus_axial_rotation_deg"),
+            (PlotAxis::ElbowFlexion, "elbow_flexion_deg"),
+        ];
+        for (axis, column) in named {
+            let k = axis.angle_index().expect("an angle");
+            assert_eq!(JOINT_ANGLE_COLUMNS[k], column, "{axis:?}");
+        }
+        assert_eq!(PlotAxis::Time.angle_index(), None);
+        assert_eq!(PlotAxis::ALL.len(), named.len() + 1);
+        // Settings saved before the choice existed read as time.
+        let mut v = serde_json::to_value(Settings::default()).expect("json");
+        v.as_object_mut().expect("an object").remove("plot_x");
+        let s: Settings = serde_json::from_value(v).expect("read back");
+        assert_eq!(s.plot_x, PlotAxis::Time);
+    }
 
     #[test]
     fn hand_edited_settings_are_brought_into_the_sliders_ranges() {

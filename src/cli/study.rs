@@ -13,8 +13,8 @@ use shoulderlab::export::{study_header, Writer};
 use shoulderlab::model::subject::Subject;
 use shoulderlab::scenario::{subject_preset, Load, Scenario};
 use shoulderlab::study::{
-    dissertation_condition_count, dissertation_study_shard, merge_parts, part_table,
-    population_label, population_subjects, table, PopulationSex, Shard, StudySpec,
+    dissertation_condition_count, dissertation_study_shard, left_out_note, merge_parts, part_table,
+    population_for_study, population_label, table, PopulationSex, Shard, StudySpec,
 };
 
 use super::args::{check_plausible, ScenarioArgs};
@@ -154,10 +154,14 @@ pub fn study(a: &StudyArgs) -> Result<super::Status> {
                     a.population_sex
                 );
             };
-            (
-                population_subjects(n, seed, sex),
-                population_label(n, seed, sex),
-            )
+            let (kept, left_out) = population_for_study(n, seed, sex);
+            if !left_out.is_empty() {
+                eprintln!("warning: {}", left_out_note(n, &left_out));
+            }
+            if kept.is_empty() {
+                bail!("--population {n}: every sampled subject was left out");
+            }
+            (kept, population_label(n, seed, sex))
         }
         (_, _, Some(names)) => (
             names

@@ -168,8 +168,9 @@ impl WebIo {
             }
         };
         input.set_type("file");
-        // Motion files, and scenario files in their JSON form (`crate::scenario::file`).
-        input.set_accept(".trc,.c3d,.csv,.json");
+        // Motion files, scenario files in their JSON form (`crate::scenario::file`) and
+        // measured joint forces (OrthoLoad text, CSV).
+        input.set_accept(".trc,.c3d,.csv,.json,.txt");
         let inbox = inbox.clone();
         let wake = wake.clone();
         let target = input.clone();
