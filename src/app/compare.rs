@@ -32,7 +32,7 @@ pub struct Measures {
     pub effort_eq8: Option<f64>,
     /// Frames not solved.
     pub unsolved: usize,
-    /// Largest |G| over the solved frames [N] (None when none is solved).
+    /// Largest |G| over the solved frames \[N\] (None when none is solved).
     pub peak_gh_n: Option<f64>,
     /// Peak nMFP per element over the solved frames (NaN when none is solved).
     pub peak_nmfp: Vec<f64>,

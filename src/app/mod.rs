@@ -101,9 +101,9 @@ pub struct ShoulderApp {
     pub show_timings: bool,
     /// The reach envelope: its controls, the one being computed, the last result.
     pub envelope: envelope::EnvelopeState,
-    /// Where the 3D view was last drawn [points] (the browser build publishes it for its test).
+    /// Where the 3D view was last drawn \[points\] (the browser build publishes it for its test).
     pub viewport_rect: Option<egui::Rect>,
-    /// Where the rail of the θ slider was last drawn [points] (the browser build publishes it
+    /// Where the rail of the θ slider was last drawn \[points\] (the browser build publishes it
     /// for its test, which drags it).
     pub theta_slider_rect: Option<egui::Rect>,
     /// A drag of the hand's handle in progress (posture mode).

@@ -52,7 +52,7 @@ const ANGLE_HINTS: [&str; 8] = [
 ];
 
 /// Posture presets one click away (a class's usual postures): (name, plane of elevation,
-/// elevation, elbow flexion) [deg], the rest upright with no rotation.
+/// elevation, elbow flexion) \[deg\], the rest upright with no rotation.
 pub const POSTURE_PRESETS: [(&str, f64, f64, f64); 5] = [
     ("hanging", 90.0, 0.0, 0.0),
     ("90° abduction", 0.0, 90.0, 0.0),
@@ -277,7 +277,7 @@ impl ShoulderApp {
         })
     }
 
-    /// Re-pose the arm so that the grip is at `target` [m] (lab) by the reach IK continuing the
+    /// Re-pose the arm so that the grip is at `target` \[m\] (lab) by the reach IK continuing the
     /// posture being edited (its torso lean and forearm rotation kept); a point the arm cannot
     /// reach, a posture outside the joint ranges the reach synthesis keeps to (elbow, clinical
     /// axial rotation, torso: [`within_ranges`]) or outside the sliders' ranges leaves the

@@ -57,16 +57,16 @@ pub struct Settings {
 /// elevation, elevation and axial rotation of the model's Euler sequence, and elbow flexion.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum PlotAxis {
-    /// Time [s] (the cursor's axis, shared with the torque plot).
+    /// Time \[s\] (the cursor's axis, shared with the torque plot).
     #[default]
     Time,
-    /// Humerothoracic elevation [deg].
+    /// Humerothoracic elevation \[deg\].
     Elevation,
-    /// Plane of elevation [deg].
+    /// Plane of elevation \[deg\].
     Plane,
-    /// Humeral axial rotation [deg].
+    /// Humeral axial rotation \[deg\].
     AxialRotation,
-    /// Elbow flexion [deg].
+    /// Elbow flexion \[deg\].
     ElbowFlexion,
 }
 
@@ -116,9 +116,9 @@ fn shown() -> bool {
 pub struct HandForceEntry {
     /// Magnitude and direction (true) or x, y, z (false).
     pub by_direction: bool,
-    /// Azimuth of the force [deg]: 0 = +y (forward), 90 = +x (right).
+    /// Azimuth of the force \[deg\]: 0 = +y (forward), 90 = +x (right).
     pub azimuth_deg: f64,
-    /// Elevation of the force [deg] above the horizontal (+z up).
+    /// Elevation of the force \[deg\] above the horizontal (+z up).
     pub elevation_deg: f64,
 }
 
@@ -246,7 +246,7 @@ impl Settings {
 }
 
 /// A drag of the hand's handle in progress (posture mode, [`super::posture`]): the plane it
-/// moves in (through the grip when the drag started, facing the camera), lab frame [m].
+/// moves in (through the grip when the drag started, facing the camera), lab frame \[m\].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct HandDrag {
     /// A point of the plane (the grip at the start).
@@ -263,7 +263,7 @@ pub struct HandDrag {
 /// frame skips samples instead of slowing the trial down.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Playback {
-    /// Time cursor [s].
+    /// Time cursor \[s\].
     pub time_s: f64,
     /// Playing.
     pub playing: bool,
@@ -296,8 +296,8 @@ impl Playback {
         self.playing = !self.playing;
     }
 
-    /// Advance the cursor to the app clock `now_s` [s] at `speed` over the trial's times
-    /// `[t0, t1]` [s]: wrapped to the start when `looping`, else stopped at the end. Returns
+    /// Advance the cursor to the app clock `now_s` \[s\] at `speed` over the trial's times
+    /// `[t0, t1]` \[s\]: wrapped to the start when `looping`, else stopped at the end. Returns
     /// whether it plays on (the caller asks for the next frame).
     pub fn advance(&mut self, now_s: f64, speed: f64, (t0, t1): (f64, f64), looping: bool) -> bool {
         let span = t1 - t0;
@@ -365,7 +365,7 @@ impl Default for MuscleList {
 pub struct FileMenu {
     /// The motion-file dialog, when open.
     pub dialog: Option<FileDialog>,
-    /// Export image size [px].
+    /// Export image size \[px\].
     pub export_size: [u32; 2],
     /// Where the PNG being rendered goes: (folder, name, replace an existing file).
     pub(super) png_target: Option<(PathBuf, String, bool)>,
@@ -435,9 +435,9 @@ impl FileDialog {
 pub struct MeasuredForce {
     /// The file's name.
     pub source: String,
-    /// Times on the motion's clock [s] (the file's time less its default offset).
+    /// Times on the motion's clock \[s\] (the file's time less its default offset).
     pub times_s: Vec<f64>,
-    /// |F| [N]; `None`: a missing sample.
+    /// |F| \[N\]; `None`: a missing sample.
     pub magnitude_n: Vec<Option<f64>>,
 }
 
@@ -456,7 +456,7 @@ impl MeasuredForce {
         }
     }
 
-    /// The runs of samples between missing ones, as (time [s], |F| [N]) points.
+    /// The runs of samples between missing ones, as (time \[s\], |F| \[N\]) points.
     pub fn runs(&self) -> Vec<Vec<[f64; 2]>> {
         let mut out: Vec<Vec<[f64; 2]>> = vec![Vec::new()];
         for (t, f) in self.times_s.iter().zip(&self.magnitude_n) {

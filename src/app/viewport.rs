@@ -46,7 +46,7 @@ impl Viewport {
         }
     }
 
-    /// Draw `scene` at `size` [px] and return the egui texture that shows it.
+    /// Draw `scene` at `size` \[px\] and return the egui texture that shows it.
     pub fn draw(
         &mut self,
         rs: &egui_wgpu::RenderState,

@@ -1,11 +1,11 @@
 //! What crosses between the page and the browser's solver worker (a Web Worker with a second
-//! instance of the module, [`super::solver::SolveService`]): a [`Job`] and its [`Reply`] as
+//! instance of the module, [`super::solver_worker::SolveService`]): a [`Job`] and its [`Reply`] as
 //! bytes.
 //!
 //! Layout of both: the job id (8 bytes, little endian), then the payload in postcard (serde's
 //! compact binary form; every `f64` as its 8 bytes, so NaN and the last bit survive): for a job
 //! its scenario and the motion read in memory (a picked file), for a reply the evaluation and
-//! its wall time [µs], or the failure's message. The id comes first so that a job that cannot
+//! its wall time \[µs\], or the failure's message. The id comes first so that a job that cannot
 //! be read is still answered, as a failure ([`unreadable_job`]).
 
 use std::time::Duration;

@@ -22,22 +22,22 @@ use std::mem::{offset_of, size_of};
 pub struct Globals {
     /// clip_from_world, column-major (WGSL `mat4x4<f32>`) [1/m].
     pub clip_from_world: [[f32; 4]; 4],
-    /// Eye position, lab frame [m].
+    /// Eye position, lab frame \[m\].
     pub eye: [f32; 3],
-    /// Distance from the eye where the depth cue starts [m].
+    /// Distance from the eye where the depth cue starts \[m\].
     pub fog_start: f32,
-    /// Unit direction towards the key light, lab frame [1].
+    /// Unit direction towards the key light, lab frame \[1\].
     pub light: [f32; 3],
     /// 1 when the shader encodes sRGB itself (the target is a linear-unorm format, as egui's),
     /// 0 when the target's format encodes it.
     pub encode_srgb: f32,
-    /// Unit direction towards the fill light, lab frame [1].
+    /// Unit direction towards the fill light, lab frame \[1\].
     pub fill: [f32; 3],
-    /// Distance from the eye where the depth cue reaches `fog_strength` [m].
+    /// Distance from the eye where the depth cue reaches `fog_strength` \[m\].
     pub fog_end: f32,
-    /// Unit direction towards the rim light (behind the subject), lab frame [1].
+    /// Unit direction towards the rim light (behind the subject), lab frame \[1\].
     pub rim: [f32; 3],
-    /// Largest fraction of the background colour mixed in [1].
+    /// Largest fraction of the background colour mixed in \[1\].
     pub fog_strength: f32,
     /// Background colour the depth cue fades to, linear RGB (alpha unused).
     pub fog_colour: [f32; 4],
@@ -63,7 +63,7 @@ impl Lighting {
     /// A three-point rig fixed to the camera, so that every view is lit alike: the key from
     /// above the camera's left shoulder, the fill low from the right, the rim from behind and
     /// above; the depth cue spans `depth` = (nearest, farthest) scene distance from the eye
-    /// [m].
+    /// \[m\].
     pub fn camera_rig(
         eye: glam::Vec3,
         target: glam::Vec3,
@@ -87,7 +87,7 @@ impl Lighting {
 }
 
 impl Globals {
-    /// The uniform for a camera `clip_from_world`, an eye at `eye` [m], the `lighting` and a
+    /// The uniform for a camera `clip_from_world`, an eye at `eye` \[m\], the `lighting` and a
     /// target that encodes sRGB (`target_is_srgb`) or not.
     pub fn new(
         clip_from_world: glam::Mat4,
@@ -116,7 +116,7 @@ impl Globals {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct MeshVertex {
-    /// Position, lab frame [m] (`@location(0)`).
+    /// Position, lab frame \[m\] (`@location(0)`).
     pub position: [f32; 3],
     /// Unit normal, lab frame (`@location(1)`).
     pub normal: [f32; 3],
@@ -146,7 +146,7 @@ impl MeshVertex {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct LineVertex {
-    /// Position, lab frame [m] (`@location(0)`).
+    /// Position, lab frame \[m\] (`@location(0)`).
     pub position: [f32; 3],
     /// sRGB colour, straight alpha (`@location(1)`).
     pub colour: [f32; 4],

@@ -59,9 +59,9 @@ pub enum RenderError {
     /// An image size the GPU cannot hold.
     #[error("image size {width}×{height} is not possible: {message}")]
     Size {
-        /// Width [px].
+        /// Width \[px\].
         width: u32,
-        /// Height [px].
+        /// Height \[px\].
         height: u32,
         /// Why.
         message: String,

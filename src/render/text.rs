@@ -4,7 +4,7 @@
 //! pictures, `check`'s images and the app's exported PNG draw their annotations with it
 //! ([`crate::scene::overlay::annotate`]), so they read as the app does.
 //!
-//! In: text, a font size [px], a colour. Out: pixels blended into an
+//! In: text, a font size \[px\], a colour. Out: pixels blended into an
 //! [`RgbaImage`](crate::scene::image::RgbaImage).
 
 use std::sync::Arc;

@@ -59,7 +59,7 @@ pub trait Wire: Sized {
 }
 
 /// A job that a worker of its own runs ([`Worker::remote`]): its progress is reported back to
-/// the job's [`Progress`] on this side.
+/// the job's [`Progress`](crate::pipeline::progress::Progress) on this side.
 pub trait RemoteJob: Wire {
     /// The job's progress and cancel switch.
     fn progress(&self) -> &crate::pipeline::Progress;

@@ -24,7 +24,7 @@ pub const SCENARIO_FORMAT: crate::scenario::file::Format = crate::scenario::file
 pub const SAVE_VERB: &str = "Export";
 /// The status line's verb for a saved export.
 pub const SAVED_VERB: &str = "wrote";
-/// The largest side of an exported image [px].
+/// The largest side of an exported image \[px\].
 pub const MAX_IMAGE_SIDE: u32 = 8192;
 /// Lines of the reach envelope's grid per worker step: all of them (the worker thread spreads
 /// them over the cores).
@@ -133,7 +133,7 @@ impl PlatformState {
             .collect())
     }
 
-    /// Render `scene` at `size` [px]: at once on the desktop.
+    /// Render `scene` at `size` \[px\]: at once on the desktop.
     pub fn render_png(
         &mut self,
         gpu: GpuContext,
@@ -223,7 +223,7 @@ impl<J: Send + 'static, D: Send + 'static> Worker<J, D> {
     }
 }
 
-/// Open a window titled `title` of `inner_size` [points] drawn with wgpu, showing the app that
+/// Open a window titled `title` of `inner_size` \[points\] drawn with wgpu, showing the app that
 /// `create` makes.
 pub fn run_window(
     title: &str,
