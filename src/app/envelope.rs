@@ -227,9 +227,9 @@ impl EnvelopeState {
     /// shown envelope, or the one being computed, is of another setting. True when it started
     /// one.
     pub fn follow(&mut self, s: &Scenario) -> bool {
-        if !(self.live && self.show && self.result.is_some() && self.error.is_none())
-            || !self.behind(s)
-        {
+        let shown_and_live =
+            self.live && self.show && self.result.is_some() && self.error.is_none();
+        if !(shown_and_live && self.behind(s)) {
             return false;
         }
         self.start(s);
