@@ -423,3 +423,170 @@ fn elbow_muscles_keep_their_sign_over_the_whole_flexion_range() {
         }
     }
 }
+
+/// The sense of an axial-rotation row.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Rotator {
+    /// Internal rotator: moment arm > 0 (positive = internal) at every rotation and abduction.
+    Internal,
+    /// External rotator: moment arm < 0 everywhere.
+    External,
+    /// Published as either, by posture: only the magnitude is tested.
+    Either,
+}
+
+/// One row of the axial-rotation table: elements, their sense, and the window [cm] at each
+/// abduction of `abductions` (coronal plane), rotation −60…+60° in 10° steps, elbow 90°.
+struct RotationRow {
+    elements: &'static [usize],
+    sense: Rotator,
+    /// Abductions [°] at which the sense holds (the magnitude is tested at 0, 45 and 90°).
+    sense_at: &'static [f64],
+    /// Window of the moment arm [cm] (signed: positive = internal).
+    window: (f64, f64),
+    /// How far across zero [cm] a value may lie and still count as of the right sense: 0 for
+    /// the cuff's rotators, which keep their function over the whole range (Hik & Ackland
+    /// 2019); 0.3 cm for the supraspinatus, published as changing its sense with the plane, and
+    /// for latissimus, pectoralis major and teres major, which the model, unlike DAS4 (its
+    /// `ter_lat_pec` cylinder), does not wrap (docs/model.md §4.5.8, D60).
+    tolerance: f64,
+    source: &'static str,
+}
+
+/// Ackland & Pandy (2011), J Orthop Res 29:658–667 (abstract): tendon-excursion axial-rotation
+/// moment arms in coronal-plane abduction and sagittal flexion, 8 specimens: inferior
+/// subscapularis the largest internal rotator (peaks 24.4 mm in abduction, 27.0 mm in flexion),
+/// inferior infraspinatus and teres minor the largest external rotators (peaks 28.3 and
+/// 26.5 mm in abduction), supraspinatus an external rotator in abduction and an internal one in
+/// flexion, latissimus dorsi and pectoralis major internal rotators throughout, the deltoid
+/// either, by abduction and rotation. Hik & Ackland (2019), J Anat 234:1–15 (systematic
+/// review, with Kuechle et al. 2000): the rotator cuff keeps the largest rotation moment arms
+/// whatever the axial position of the humerus, and keeps its function over the range.
+const ACKLAND_PANDY: &str = "Ackland & Pandy 2011; Hik & Ackland 2019";
+
+/// The largest published rotation moment arm (inferior infraspinatus, 2.83 cm) widened by
+/// about 20 %: no element exceeds it (Hik & Ackland 2019: the cuff's are the largest).
+const ROTATION_MAX_CM: f64 = 3.5;
+
+/// The axial-rotation table (docs/model.md §4.5.8, Decision D60).
+const ROTATION_TABLE: &[RotationRow] = &[
+    RotationRow {
+        elements: &[24, 25, 31],
+        sense: Rotator::External,
+        sense_at: &[0.0, 45.0, 90.0],
+        window: (-ROTATION_MAX_CM, 0.0),
+        tolerance: 0.0,
+        source: ACKLAND_PANDY,
+    },
+    RotationRow {
+        elements: &[26, 27, 28],
+        sense: Rotator::Internal,
+        sense_at: &[0.0, 45.0, 90.0],
+        window: (0.0, ROTATION_MAX_CM),
+        tolerance: 0.0,
+        source: ACKLAND_PANDY,
+    },
+    RotationRow {
+        elements: &[29],
+        sense: Rotator::External,
+        sense_at: &[45.0, 90.0],
+        window: (-ROTATION_MAX_CM, ROTATION_MAX_CM),
+        tolerance: 0.3,
+        source: ACKLAND_PANDY,
+    },
+    RotationRow {
+        elements: &[1, 2, 5, 6],
+        sense: Rotator::Internal,
+        sense_at: &[0.0, 45.0, 90.0],
+        window: (0.0, ROTATION_MAX_CM),
+        tolerance: 0.3,
+        source: ACKLAND_PANDY,
+    },
+    RotationRow {
+        elements: &[30],
+        sense: Rotator::Internal,
+        sense_at: &[0.0, 45.0, 90.0],
+        window: (0.0, ROTATION_MAX_CM),
+        tolerance: 0.3,
+        source: "Wheeless' Textbook of Orthopaedics (internal rotators of the shoulder: teres major, latissimus, pectoralis major); magnitude: Hik & Ackland 2019",
+    },
+    RotationRow {
+        elements: &[20, 21, 22],
+        sense: Rotator::Either,
+        sense_at: &[],
+        window: (-ROTATION_MAX_CM, ROTATION_MAX_CM),
+        tolerance: 0.0,
+        source: ACKLAND_PANDY,
+    },
+];
+
+/// The element's axial-rotation moment arm [cm], positive = internal: the GH moment arm about
+/// the humerus' proximal long axis (−x of the humerus frame; internal rotation of the right arm
+/// turns it about the upward axis when hanging).
+fn rotation_moment_arm_cm(m: &Model, abduction: f64, rotation: f64, element: usize) -> f64 {
+    let p = Posture::from_degrees(0.0, abduction, rotation, 90.0, 0.0, 0.0).expect("range");
+    let f = m.frame(&p);
+    let hum = f.poses.get(shoulderlab::model::asset::Bone::Humerus).rot;
+    let sternum = f.poses.get(shoulderlab::model::asset::Bone::Thorax).rot;
+    let proximal = -(sternum.transpose() * hum.column(0).into_owned());
+    let r = f.gh_moment_arms[element - 1].expect("crosses GH");
+    100.0 * r.dot(&proximal)
+}
+
+/// Axial-rotation moment arms over rotation −60…+60° at 0°, 45° and 90° of coronal abduction
+/// against published measurements (issue 36 item 1): the sense everywhere it is published as
+/// one, the magnitude within the window (uniform scaling to another subject scales every
+/// moment arm alike and keeps its sense).
+#[test]
+fn axial_rotation_moment_arms_keep_their_published_sense() {
+    let asset = ModelAsset::default_asset().expect("asset");
+    let mut out = Vec::new();
+    let mut report = vec![format!(
+        "{:<32} {:>5} {:>8} {:>8}  {}",
+        "element", "abd", "min cm", "max cm", "source"
+    )];
+    {
+        let m = Model::new(asset, 1.0);
+        for row in ROTATION_TABLE {
+            for &e in row.elements {
+                for abduction in [0.0, 45.0, 90.0] {
+                    let values: Vec<(f64, f64)> = (-6..=6)
+                        .map(|k| {
+                            let rot = 10.0 * k as f64;
+                            (rot, rotation_moment_arm_cm(&m, abduction, rot, e))
+                        })
+                        .collect();
+                    let lo = values.iter().map(|v| v.1).fold(f64::INFINITY, f64::min);
+                    let hi = values.iter().map(|v| v.1).fold(f64::NEG_INFINITY, f64::max);
+                    report.push(format!(
+                        "{:<32} {:>5} {:>8.2} {:>8.2}  {}",
+                        format!("{e} {}", m.elements[e - 1].name),
+                        abduction,
+                        lo,
+                        hi,
+                        row.source
+                    ));
+                    let sense_here = row.sense_at.contains(&abduction);
+                    for (rot, v) in &values {
+                        let wrong_sense = sense_here
+                            && match row.sense {
+                                Rotator::Internal => *v <= -row.tolerance,
+                                Rotator::External => *v >= row.tolerance,
+                                Rotator::Either => false,
+                            };
+                        let (lo, hi) = (row.window.0 - row.tolerance, row.window.1 + row.tolerance);
+                        if wrong_sense || *v < lo || *v > hi {
+                            out.push(format!(
+                                "element {e} at abduction {abduction}°, rotation \
+                                 {rot}°: {v:.2} cm (expected {:?}, window {:.1}…{:.1} cm; {})",
+                                row.sense, row.window.0, row.window.1, row.source
+                            ));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    eprintln!("{}", report.join("\n"));
+    assert!(out.is_empty(), "{} outside:\n{}", out.len(), out.join("\n"));
+}

@@ -428,7 +428,14 @@ impl Solver {
                 self.models.model_for(&trial, self.bone_meshes.as_mut())?;
             let hold = scenario
                 .is_posture()
-                .then(|| StaticHoldReport::new(&trial, &answer.evaluation).map(Arc::new))
+                .then(|| {
+                    StaticHoldReport::new_in(
+                        &trial,
+                        &answer.evaluation,
+                        crate::scenario::Surface::App,
+                    )
+                    .map(Arc::new)
+                })
                 .flatten();
             Ok(Solved {
                 scenario,

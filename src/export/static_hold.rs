@@ -17,7 +17,7 @@ use serde::Serialize;
 use crate::equilibrium::{Axis, Joint, StContact, Unknown};
 use crate::model::asset::{ELEMENT_NAMES, N_ELEMENTS};
 use crate::pipeline::{Evaluation, Trial};
-use crate::scenario::explain_unsolved;
+use crate::scenario::{explain_unsolved_in, Surface};
 
 /// One element's solved force.
 #[derive(Clone, Debug, Serialize)]
@@ -98,8 +98,14 @@ pub struct StaticHoldReport {
 }
 
 impl StaticHoldReport {
-    /// The report of `eval`'s first frame; `None` for an evaluation without frames.
+    /// The report of `eval`'s first frame; `None` for an evaluation without frames. An
+    /// unsolved posture's advice names the options of `pose`.
     pub fn new(trial: &Trial, eval: &Evaluation) -> Option<Self> {
+        Self::new_in(trial, eval, Surface::Pose)
+    }
+
+    /// As [`StaticHoldReport::new`], the advice naming the options or controls of `surface`.
+    pub fn new_in(trial: &Trial, eval: &Evaluation, surface: Surface) -> Option<Self> {
         let f = eval.frames.first()?;
         let loads = eval.dynamics.static_loads.first()?;
         let solved = f.status.is_solved();
@@ -112,19 +118,21 @@ impl StaticHoldReport {
         let gh = vec3(Joint::Gh);
         let glenoid = f.gh_force_glenoid;
         // The report of the trial's unsolved frames, read for this one (all are this posture).
-        let unsolved = explain_unsolved(trial, eval).filter(|_| !solved).map(|u| {
-            let rows: Vec<String> = u.rows.iter().map(|(r, _)| r.clone()).collect();
-            let mut message = "the posture is not solved".to_string();
-            if !rows.is_empty() {
-                message.push_str(&format!("; rows that cannot be met: {}", rows.join(", ")));
-            }
-            message.push_str(&format!(". {}", u.advice));
-            UnsolvedPosture {
-                rows,
-                advice: u.advice,
-                message,
-            }
-        });
+        let unsolved = explain_unsolved_in(trial, eval, surface)
+            .filter(|_| !solved)
+            .map(|u| {
+                let rows: Vec<String> = u.rows.iter().map(|(r, _)| r.clone()).collect();
+                let mut message = "the posture is not solved".to_string();
+                if !rows.is_empty() {
+                    message.push_str(&format!("; rows that cannot be met: {}", rows.join(", ")));
+                }
+                message.push_str(&format!(". {}", u.advice));
+                UnsolvedPosture {
+                    rows,
+                    advice: u.advice,
+                    message,
+                }
+            });
         let v3 = |v: crate::math::Vec3| [v.x, v.y, v.z];
         Some(Self {
             status: if solved { "solved" } else { "not solved" },

@@ -98,7 +98,7 @@ pub fn derive_asset(reference: &Path) -> Result<ModelAsset, DeriveError> {
         .collect();
     let das_elements = reference::read_muscles(&paths.muscles, &wanted)?;
     let wrap_data = reference::read_wraps(&paths.wraps)?;
-    let elements = elements::elements(
+    let mut elements = elements::elements(
         &paths,
         &mapping,
         &das_elements,
@@ -106,6 +106,13 @@ pub fn derive_asset(reference: &Path) -> Result<ModelAsset, DeriveError> {
         &meshes,
         SIGMA_REF_N_PER_CM2,
     )?;
+    // Sides that come from a DAS4 cylinder's quadrant (infraspinatus, teres minor: D56).
+    let quadrant_sides = wraps::quadrant_sides(&wrap_data, &body.frames);
+    for e in &mut elements {
+        if e.wrap_side.is_none() {
+            e.wrap_side = e.wrap.as_ref().and_then(|w| quadrant_sides.get(w)).copied();
+        }
+    }
     let ribcage = ribcage::fit_ribcage(&wrap_data, &elements, &body);
     let size = BodySize::of(&body);
 

@@ -199,6 +199,10 @@ pub(super) struct WrapData {
     pub elbow_radius: f64,
     /// The ulna's cylinder `elbow_circ` (DAS ulna coordinates).
     pub elbow_circ: CylinderData,
+    /// The humerus' cylinder `infra_cyl`, DAS4's infraspinatus wrap (DAS humerus coordinates).
+    pub infra_cyl: CylinderData,
+    /// The humerus' cylinder `ter_min_cyl`, DAS4's teres minor wrap (DAS humerus coordinates).
+    pub ter_min_cyl: CylinderData,
     /// Centre of the thorax ellipsoid `serr_ant` (DAS thorax coordinates) [m].
     pub ellipsoid_centre: Vec3,
     /// Semi-axes of `serr_ant` [m].
@@ -214,6 +218,28 @@ pub(super) struct CylinderData {
     pub axis: Vec3,
     /// Radius [m].
     pub radius: f64,
+    /// The cylinder's active quadrant (OpenSim `quadrant`, e.g. `-x`: the path may touch the
+    /// cylinder only on the side of its own −x axis) as a unit direction in the body's
+    /// coordinates; `None` for `all`.
+    pub quadrant: Option<Vec3>,
+}
+
+/// The unit direction an OpenSim quadrant names (`+x`, `-y`, …) in the wrap object's own
+/// coordinates; `None` for `all` or anything else.
+fn quadrant_axis(q: &str) -> Option<Vec3> {
+    let (sign, axis) = match q.trim().as_bytes() {
+        [b'+', a] => (1.0, *a),
+        [b'-', a] => (-1.0, *a),
+        [a] => (1.0, *a),
+        _ => return None,
+    };
+    let v = match axis {
+        b'x' => Vec3::x(),
+        b'y' => Vec3::y(),
+        b'z' => Vec3::z(),
+        _ => return None,
+    };
+    Some(v * sign)
 }
 
 /// The wrap objects the derivation uses.
@@ -237,6 +263,7 @@ pub(super) fn read_wraps(path: &Path) -> Result<WrapData, DeriveError> {
                 translation: r.parse_with("translation", parse3)?,
                 axis: rot * Vec3::z(),
                 radius: r.f64("radius")?,
+                quadrant: quadrant_axis(r.text("quadrant")?).map(|q| rot * q),
             })
         };
         Ok(WrapData {
@@ -244,6 +271,8 @@ pub(super) fn read_wraps(path: &Path) -> Result<WrapData, DeriveError> {
             cuff_radius: wrap_row("inf_sup_sub")?.f64("radius")?,
             elbow_radius: wrap_row("elbow")?.f64("radius")?,
             elbow_circ: cylinder("elbow_circ")?,
+            infra_cyl: cylinder("infra_cyl")?,
+            ter_min_cyl: cylinder("ter_min_cyl")?,
             ellipsoid_centre: ell.parse_with("translation", parse3)?,
             ellipsoid_radii: ell.parse_with("ellipsoid_dimensions", parse3)?,
         })

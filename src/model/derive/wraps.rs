@@ -102,8 +102,76 @@ pub(super) fn wraps(
     if let Some(w) = forearm_cylinder("ulna_r", &data.elbow_circ, "`elbow_circ`") {
         wraps.insert("elbow_flexors".to_string(), w);
     }
+    // DAS4's own wraps of infraspinatus and teres minor (Decision D60): cylinders along the
+    // humeral shaft, below the head, round whose posterior side the tendons run to the greater
+    // tuberosity whatever the axial rotation.
+    // And the subscapularis round the front of the same shaft cylinder as the infraspinatus
+    // (DAS4's `infra_cyl` centre, axis and radius; DAS4 wraps subscapularis on the head sphere
+    // `inf_sup_sub` with no side, D60): its tendon crosses the front of the head to the lesser
+    // tuberosity, and the fixed winding about the long axis keeps it an internal rotator.
+    for (name, c, what) in [
+        ("infra_cyl", &data.infra_cyl, "DAS4's infraspinatus wrap"),
+        ("ter_min_cyl", &data.ter_min_cyl, "DAS4's teres minor wrap"),
+        (
+            "subscap_cyl",
+            &data.infra_cyl,
+            "the infraspinatus cylinder `infra_cyl` taken for the subscapularis, which wraps its front",
+        ),
+    ] {
+        if let Some((centre, axis)) = humerus_cylinder(frames, c) {
+            wraps.insert(
+                name.to_string(),
+                WrapDef {
+                    kind: WrapKind::Cylinder,
+                    bone: Bone::Humerus,
+                    centre: r3(&centre),
+                    axis: Some(r3(&axis)),
+                    radius: round_sig(c.radius),
+                    source: format!(
+                        "DAS4 wrap cylinder (humerus_r), {what}, centre and axis carried into the humerus \
+                         frame; axis {:.1}° from the GH–EJC axis (Decision D60)",
+                        axis.dot(&Vec3::x()).abs().clamp(0.0, 1.0).acos().to_degrees()
+                    ),
+                },
+            );
+        }
+    }
     wraps
 }
+
+/// A DAS4 humerus cylinder's centre and unit axis in the humerus frame.
+fn humerus_cylinder(frames: &Frames, c: &CylinderData) -> Option<(Vec3, Vec3)> {
+    let (_, centre) = frames.to_bone("humerus_r", &c.translation)?;
+    let (_, tip) = frames.to_bone("humerus_r", &(c.translation + c.axis))?;
+    Some((centre, (tip - centre).normalize()))
+}
+
+/// The designated sides that come from DAS4 wrap cylinders' quadrants, by wrap name, in the
+/// humerus frame (rounded to 2 decimals like the others): the side on which DAS4 lets the
+/// path touch the cylinder (`quadrant = -x` of `infra_cyl` and `ter_min_cyl`: posterolateral
+/// and lateral). The element's winding is fixed from it at the reference posture (D51).
+pub(super) fn quadrant_sides(data: &WrapData, frames: &Frames) -> BTreeMap<String, [f64; 3]> {
+    let mut sides = BTreeMap::new();
+    for (name, c) in [
+        ("infra_cyl", &data.infra_cyl),
+        ("ter_min_cyl", &data.ter_min_cyl),
+    ] {
+        let Some(q) = c.quadrant else { continue };
+        let Some((_, o)) = frames.to_bone("humerus_r", &Vec3::zeros()) else {
+            continue;
+        };
+        let Some((_, t)) = frames.to_bone("humerus_r", &q) else {
+            continue;
+        };
+        let d = (t - o).normalize();
+        let r2 = |x: f64| (x * 100.0).round() / 100.0;
+        sides.insert(name.to_string(), [r2(d.x), r2(d.y), r2(d.z)]);
+    }
+    sides
+}
+
+/// The subscapularis' designated side round its shaft cylinder (humerus frame): anterior.
+const SUBSCAPULARIS_SIDE: [f64; 3] = [0.0, 1.0, 0.0];
 
 /// Which elements wrap, and over which side (docs/model.md §4.5). Sides are directions in the wrap
 /// bone's frame: humerus (+x distal, +y anterior, +z lateral) or thorax (+x right, +y anterior).
@@ -112,14 +180,15 @@ pub(super) fn designated_wrap(number: usize) -> (Option<&'static str>, Option<[f
         20 => (Some("deltoid_head"), Some([-0.3, 0.0, 1.0])), // middle deltoid: over the top-lateral head
         21 => (Some("deltoid_head"), Some([0.0, -1.0, 0.6])), // posterior deltoid: behind the head
         22 => (Some("deltoid_head"), Some([0.0, 1.0, 0.6])), // anterior deltoid: in front of the head
-        // Rotator cuff: the mean direction (humerus frame) at which the straight line meets the
-        // head over a posture sweep (examples/wrap_sides.rs); each agrees with anatomy.
-        24 => (Some("cuff_head"), Some([-0.89, -0.21, 0.19])), // infraspinatus I: posterosuperior
-        25 => (Some("cuff_head"), Some([-0.74, -0.26, 0.24])), // infraspinatus II: posterosuperior
-        26 => (Some("cuff_head"), Some([-0.87, 0.18, -0.33])), // subscapularis I: anterosuperior
-        27 => (Some("cuff_head"), Some([-0.45, 0.61, -0.23])), // subscapularis II: anterior
-        28 => (Some("cuff_head"), Some([-0.07, 0.59, -0.50])), // subscapularis III: anteromedial
-        29 => (Some("cuff_head"), Some([-0.91, 0.08, 0.34])),  // supraspinatus: superior
+        // Rotator cuff (Decision D60). Infraspinatus and teres minor wrap DAS4's own cylinders
+        // along the shaft, on the side DAS4's quadrant names (filled in from the cylinder by
+        // `quadrant_sides`): behind. The subscapularis wraps the same shaft cylinder in front,
+        // on its way to the lesser tuberosity; the supraspinatus keeps the head sphere, over the
+        // top to the greater tuberosity's superior facet.
+        24 | 25 => (Some("infra_cyl"), None), // infraspinatus: behind the head and shaft
+        31 => (Some("ter_min_cyl"), None),    // teres minor: behind the shaft, laterally
+        26..=28 => (Some("subscap_cyl"), Some(SUBSCAPULARIS_SIDE)), // subscapularis: in front
+        29 => (Some("cuff_head"), Some([-0.91, 0.08, 0.34])), // supraspinatus: superior
         10..=12 => (Some("ribcage"), Some([1.0, 0.0, 0.0])), // serratus: around the lateral chest wall
         34..=36 => (Some("elbow"), Some([-0.5, -1.0, 0.0])), // triceps: behind the elbow (forearm frame)
         // Elbow flexors: in front of the elbow (forearm frame, +y anterior with the elbow
