@@ -91,8 +91,18 @@ fn attachments_on_anatomically_right_bones() {
     for n in [20, 21, 22] {
         assert_eq!(a.elements[n - 1].wrap.as_deref(), Some("deltoid_head"));
     }
-    for n in [24, 25, 26, 27, 28, 29] {
-        assert_eq!(a.elements[n - 1].wrap.as_deref(), Some("cuff_head"));
+    // The cuff (Decision D60): infraspinatus and teres minor behind DAS4's shaft cylinders,
+    // subscapularis in front of the same shaft cylinder, supraspinatus over the head sphere.
+    for (n, wrap) in [
+        (24, "infra_cyl"),
+        (25, "infra_cyl"),
+        (26, "subscap_cyl"),
+        (27, "subscap_cyl"),
+        (28, "subscap_cyl"),
+        (29, "cuff_head"),
+        (31, "ter_min_cyl"),
+    ] {
+        assert_eq!(a.elements[n - 1].wrap.as_deref(), Some(wrap), "element {n}");
     }
     for n in [10, 11, 12] {
         assert_eq!(a.elements[n - 1].wrap.as_deref(), Some("ribcage"));

@@ -148,13 +148,22 @@ const TABLE: &[Row] = &[
         outside: Some("D53"),
     },
     Row {
-        elements: &[26, 27, 28],
+        elements: &[27, 28],
         action: Action::Abduction,
         angles: (0.0, 120.0),
         published: (-1.7, 0.7),
         window: (-2.2, 1.0),
         source: ACKLAND,
         outside: None,
+    },
+    Row {
+        elements: &[26],
+        action: Action::Abduction,
+        angles: (0.0, 120.0),
+        published: (-1.7, 0.7),
+        window: (-2.2, 1.0),
+        source: ACKLAND,
+        outside: Some("D60"),
     },
     Row {
         elements: &[30],
@@ -468,8 +477,23 @@ const ACKLAND_PANDY: &str = "Ackland & Pandy 2011; Hik & Ackland 2019";
 /// about 20 %: no element exceeds it (Hik & Ackland 2019: the cuff's are the largest).
 const ROTATION_MAX_CM: f64 = 3.5;
 
+/// Elements known to fall outside their axial-rotation row, with the Decision that says why:
+/// the test requires them to stay outside somewhere, so that a fix updates the table and the
+/// Decision. Subscapularis I (26): its DAS4 insertion lies 1.7 cm medial of the shaft axis and is
+/// reached from in front, so that round the front of `subscap_cyl` it pulls the humerus
+/// externally (docs/model.md §4.5.8, D60).
+const ROTATION_OUTSIDE: &[(usize, &str)] = &[(26, "D60")];
+
 /// The axial-rotation table (docs/model.md §4.5.8, Decision D60).
 const ROTATION_TABLE: &[RotationRow] = &[
+    RotationRow {
+        elements: &[26],
+        sense: Rotator::Internal,
+        sense_at: &[0.0, 45.0, 90.0],
+        window: (0.0, ROTATION_MAX_CM),
+        tolerance: 0.0,
+        source: ACKLAND_PANDY,
+    },
     RotationRow {
         elements: &[24, 25, 31],
         sense: Rotator::External,
@@ -479,7 +503,7 @@ const ROTATION_TABLE: &[RotationRow] = &[
         source: ACKLAND_PANDY,
     },
     RotationRow {
-        elements: &[26, 27, 28],
+        elements: &[27, 28],
         sense: Rotator::Internal,
         sense_at: &[0.0, 45.0, 90.0],
         window: (0.0, ROTATION_MAX_CM),
@@ -541,6 +565,7 @@ fn rotation_moment_arm_cm(m: &Model, abduction: f64, rotation: f64, element: usi
 fn axial_rotation_moment_arms_keep_their_published_sense() {
     let asset = ModelAsset::default_asset().expect("asset");
     let mut out = Vec::new();
+    let mut known_outside: Vec<(usize, bool)> = Vec::new();
     let mut report = vec![format!(
         "{:<32} {:>5} {:>8} {:>8}  {}",
         "element", "abd", "min cm", "max cm", "source"
@@ -567,6 +592,11 @@ fn axial_rotation_moment_arms_keep_their_published_sense() {
                         row.source
                     ));
                     let sense_here = row.sense_at.contains(&abduction);
+                    if ROTATION_OUTSIDE.iter().any(|(k, _)| *k == e) {
+                        if abduction == 0.0 {
+                            known_outside.push((e, false));
+                        }
+                    }
                     for (rot, v) in &values {
                         let wrong_sense = sense_here
                             && match row.sense {
@@ -576,6 +606,10 @@ fn axial_rotation_moment_arms_keep_their_published_sense() {
                             };
                         let (lo, hi) = (row.window.0 - row.tolerance, row.window.1 + row.tolerance);
                         if wrong_sense || *v < lo || *v > hi {
+                            if let Some(k) = known_outside.iter_mut().find(|(k, _)| *k == e) {
+                                k.1 = true;
+                                continue;
+                            }
                             out.push(format!(
                                 "element {e} at abduction {abduction}°, rotation \
                                  {rot}°: {v:.2} cm (expected {:?}, window {:.1}…{:.1} cm; {})",
@@ -585,6 +619,14 @@ fn axial_rotation_moment_arms_keep_their_published_sense() {
                     }
                 }
             }
+        }
+    }
+    for (e, outside) in &known_outside {
+        if !outside {
+            out.push(format!(
+                "element {e} is now inside its axial-rotation row: drop it from ROTATION_OUTSIDE \
+                 and D60 (docs/model.md §11.1)"
+            ));
         }
     }
     eprintln!("{}", report.join("\n"));
