@@ -92,11 +92,12 @@ fn attachments_on_anatomically_right_bones() {
         assert_eq!(a.elements[n - 1].wrap.as_deref(), Some("deltoid_head"));
     }
     // The cuff (Decision D60): infraspinatus and teres minor behind DAS4's shaft cylinders,
-    // subscapularis in front of the same shaft cylinder, supraspinatus over the head sphere.
+    // subscapularis II–III in front of the same shaft cylinder, subscapularis I and the
+    // supraspinatus over the head sphere.
     for (n, wrap) in [
         (24, "infra_cyl"),
         (25, "infra_cyl"),
-        (26, "subscap_cyl"),
+        (26, "cuff_head"),
         (27, "subscap_cyl"),
         (28, "subscap_cyl"),
         (29, "cuff_head"),

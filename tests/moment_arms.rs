@@ -163,7 +163,7 @@ const TABLE: &[Row] = &[
         published: (-1.7, 0.7),
         window: (-2.2, 1.0),
         source: ACKLAND,
-        outside: Some("D60"),
+        outside: None,
     },
     Row {
         elements: &[30],
@@ -479,9 +479,9 @@ const ROTATION_MAX_CM: f64 = 3.5;
 
 /// Elements known to fall outside their axial-rotation row, with the Decision that says why:
 /// the test requires them to stay outside somewhere, so that a fix updates the table and the
-/// Decision. Subscapularis I (26): its DAS4 insertion lies 1.7 cm medial of the shaft axis and is
-/// reached from in front, so that round the front of `subscap_cyl` it pulls the humerus
-/// externally (docs/model.md §4.5.8, D60).
+/// Decision. Subscapularis I (26) keeps the head sphere (its DAS4 insertion lies 1.7 cm medial
+/// of the shaft axis, reached from in front: round the shaft cylinder it went the long way
+/// round), where it still turns external rotator (docs/model.md §4.5.8, D60).
 const ROTATION_OUTSIDE: &[(usize, &str)] = &[(26, "D60")];
 
 /// The axial-rotation table (docs/model.md §4.5.8, Decision D60).

@@ -187,8 +187,12 @@ pub(super) fn designated_wrap(number: usize) -> (Option<&'static str>, Option<[f
         // top to the greater tuberosity's superior facet.
         24 | 25 => (Some("infra_cyl"), None), // infraspinatus: behind the head and shaft
         31 => (Some("ter_min_cyl"), None),    // teres minor: behind the shaft, laterally
-        26..=28 => (Some("subscap_cyl"), Some(SUBSCAPULARIS_SIDE)), // subscapularis: in front
-        29 => (Some("cuff_head"), Some([-0.91, 0.08, 0.34])), // supraspinatus: superior
+        // Subscapularis I keeps the head sphere and its side from the sweep: its merged DAS4
+        // insertion lies 1.7 cm medial of the shaft axis, reached from in front, and round the
+        // shaft cylinder its fixed winding took it the long way round (path length jumps).
+        26 => (Some("cuff_head"), Some([-0.87, 0.18, -0.33])), // subscapularis I: anterosuperior
+        27 | 28 => (Some("subscap_cyl"), Some(SUBSCAPULARIS_SIDE)), // subscapularis: in front
+        29 => (Some("cuff_head"), Some([-0.91, 0.08, 0.34])),  // supraspinatus: superior
         10..=12 => (Some("ribcage"), Some([1.0, 0.0, 0.0])), // serratus: around the lateral chest wall
         34..=36 => (Some("elbow"), Some([-0.5, -1.0, 0.0])), // triceps: behind the elbow (forearm frame)
         // Elbow flexors: in front of the elbow (forearm frame, +y anterior with the elbow
