@@ -73,9 +73,10 @@ fn unsolved(
 /// Not met yet (issue 36 item 2 open): after D60, 816 of the 20 800 holds are not solved (497
 /// for the 5th-percentile female, 319 for the mean male; 424 on the arm's torque about z, 249
 /// about y; most at full internal or external rotation, ±60°, and above 100° of elevation).
-/// Run with `--ignored` to list them.
+/// Counted with subscapularis I on the shaft cylinder, an intermediate state of D60, and not
+/// counted again since it went back to the head sphere. Run with `--ignored` to list them.
 #[test]
-#[ignore = "issue 36 item 2: 816 of 20 800 ordinary static holds are not solved yet"]
+#[ignore = "issue 36 item 2: ordinary static holds not solved yet (816 of 20 800 at the last count)"]
 fn every_ordinary_posture_is_held() {
     let postures = grid();
     assert_eq!(postures.len(), 13 * 16 * 5 * 5);
