@@ -141,7 +141,8 @@ fn scapular_angles_outside_ribcage_over_sweep() {
 }
 
 fn surface_distance(m: &Model, f: &GeometryFrame, wrap: usize, p: &Vec3) -> (f64, Vec3) {
-    // Signed distance from the surface (positive outside) and the outward normal.
+    // Signed distance from the surface (positive outside) and the outward normal of the side
+    // (radial for a cylinder, which may be finite: beyond its ends a point is outside).
     let w = &m.wraps[wrap];
     let pose = f.poses.get(w.bone);
     let c = pose.apply(&w.centre);
@@ -154,14 +155,35 @@ fn surface_distance(m: &Model, f: &GeometryFrame, wrap: usize, p: &Vec3) -> (f64
             let ax = pose.rot * w.axis;
             let d = p - c;
             let rad = d - ax * d.dot(&ax);
-            (rad.norm() - w.radius, rad.normalize())
+            let (out_r, out_h) = (rad.norm() - w.radius, d.dot(&ax).abs() - w.half_length);
+            let dist = if out_r <= 0.0 && out_h <= 0.0 {
+                out_r.max(out_h)
+            } else {
+                out_r.max(0.0).hypot(out_h.max(0.0))
+            };
+            (dist, rad.normalize())
         }
     }
 }
 
+/// True if `p` lies on the rim of one end of a finite cylinder (where a path may come over
+/// the edge instead of leaving the side on a tangent).
+fn on_rim(m: &Model, f: &GeometryFrame, wrap: usize, p: &Vec3) -> bool {
+    let w = &m.wraps[wrap];
+    if w.kind != WrapKind::Cylinder || !w.half_length.is_finite() {
+        return false;
+    }
+    let pose = f.poses.get(w.bone);
+    let ax = pose.rot * w.axis;
+    let d = p - pose.apply(&w.centre);
+    let rad = d - ax * d.dot(&ax);
+    (rad.norm() - w.radius).abs() < 1e-9 && (d.dot(&ax).abs() - w.half_length).abs() < 1e-9
+}
+
 fn segment_min_distance(m: &Model, f: &GeometryFrame, wrap: usize, a: &Vec3, b: &Vec3) -> f64 {
-    // Minimum of the signed surface distance along a straight segment (dense sampling plus
-    // the analytic closest point for spheres and cylinders).
+    // Minimum of the signed surface distance along a straight segment (the analytic closest
+    // point for spheres and infinite cylinders; for a finite cylinder the part of the segment
+    // within its length, and the signed distance sampled densely along the segment).
     let w = &m.wraps[wrap];
     let pose = f.poses.get(w.bone);
     let c = pose.apply(&w.centre);
@@ -175,7 +197,15 @@ fn segment_min_distance(m: &Model, f: &GeometryFrame, wrap: usize, a: &Vec3, b: 
     };
     let d = bb - aa;
     let t = ((cc - aa).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
-    ((aa + d * t) - cc).norm() - w.radius
+    let analytic = ((aa + d * t) - cc).norm() - w.radius;
+    if w.kind == WrapKind::Sphere || !w.half_length.is_finite() {
+        return analytic;
+    }
+    let at = |t: f64| surface_distance(m, f, wrap, &(a + (b - a) * t)).0;
+    let sampled = (0..=2000)
+        .map(|k| at(k as f64 / 2000.0))
+        .fold(f64::INFINITY, f64::min);
+    sampled.min(at(t))
 }
 
 #[test]
@@ -184,6 +214,7 @@ fn wrapping_outside_and_tangent() {
     let mut wrapped = 0;
     let mut clear = 0;
     let mut wrong_side = 0;
+    let mut rim = 0;
     for p in sweep() {
         let f = m.frame(&p);
         for (i, path) in f.paths.iter().enumerate() {
@@ -223,6 +254,12 @@ fn wrapping_outside_and_tangent() {
                     let k = path.points.iter().position(|q| q.on_wrap).unwrap_or(1);
                     let l = path.points.iter().rposition(|q| q.on_wrap).unwrap_or(k);
                     for (a, b) in [(k - 1, k), (l + 1, l)] {
+                        // Over the rim of a finite cylinder's end the path bends at the edge:
+                        // no tangent there (docs/model.md §4.5.4, D60).
+                        if on_rim(&m, &f, wi, &path.points[b].p) {
+                            rim += 1;
+                            continue;
+                        }
                         let u = (path.points[b].p - path.points[a].p).normalize();
                         let (_, n) = surface_distance(&m, &f, wi, &path.points[b].p);
                         let angle = u.dot(&n).abs().asin();
@@ -250,7 +287,7 @@ fn wrapping_outside_and_tangent() {
     assert!(
         wrapped > 100 && clear > 100 && wrong_side > 10,
         "the sweep exercises every state ({wrapped} wrapped, {wrong_side} of them from the wrong \
-         side, {clear} clear)"
+         side, {rim} ends over a cylinder's rim, {clear} clear)"
     );
 }
 

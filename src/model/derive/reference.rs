@@ -222,6 +222,8 @@ pub(super) struct CylinderData {
     /// cylinder only on the side of its own −x axis) as a unit direction in the body's
     /// coordinates; `None` for `all`.
     pub quadrant: Option<Vec3>,
+    /// Length along the axis [m] (OpenSim `length`), centred on `translation`.
+    pub length: Option<f64>,
 }
 
 /// The unit direction an OpenSim quadrant names (`+x`, `-y`, …) in the wrap object's own
@@ -264,6 +266,12 @@ pub(super) fn read_wraps(path: &Path) -> Result<WrapData, DeriveError> {
                 axis: rot * Vec3::z(),
                 radius: r.f64("radius")?,
                 quadrant: quadrant_axis(r.text("quadrant")?).map(|q| rot * q),
+                length: r
+                    .text("cylinder_length")?
+                    .trim()
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|l| l.is_finite() && *l > 0.0),
             })
         };
         Ok(WrapData {

@@ -30,6 +30,7 @@ pub(super) fn wraps(
             centre: [0.0; 3],
             axis: None,
             radius: data.deltoid_radius,
+            length: None,
             source:
                 "DAS4 wrap sphere `deltoid` radius, centred at the GH centre (dissertation eq 3.3)"
                     .into(),
@@ -43,6 +44,7 @@ pub(super) fn wraps(
             centre: [0.0; 3],
             axis: None,
             radius: data.cuff_radius,
+            length: None,
             source: "DAS4 wrap sphere `inf_sup_sub` radius, centred at the GH centre (dissertation eq 3.3)".into(),
         },
     );
@@ -55,6 +57,7 @@ pub(super) fn wraps(
             centre: r3(&ribcage.axis_point),
             axis: Some(r3(&ribcage.axis_dir)),
             radius: round_sig(ribcage.radius),
+            length: None,
             source: format!(
                 "cylinder fitted to the DAS4 `serr_ant` ellipsoid surface over its posterolateral wall at three heights \
                  (axis tilted {fit_tilt:.0}° medially at the top, rms misfit {fit_rms:.4} m), constrained to keep the \
@@ -74,6 +77,7 @@ pub(super) fn wraps(
             centre: [0.0; 3],
             axis: Some([0.0, 0.0, 1.0]),
             radius: round_sig(elbow_r.min(olecranon_radial - 0.002)),
+            length: None,
             source: format!(
                 "about the flexion axis through EJC; DAS4 `elbow` cylinder radius {elbow_r} m, reduced to keep the \
                  olecranon insertion 2 mm outside (Decision)"
@@ -92,6 +96,7 @@ pub(super) fn wraps(
             centre: r3(&centre),
             axis: Some(r3(&axis)),
             radius: round_sig(c.radius),
+            length: None,
             source: format!(
                 "DAS4 wrap cylinder {what} ({body}), centre and axis carried into the forearm frame; axis \
                  {:.0}° from the flexion axis",
@@ -127,9 +132,13 @@ pub(super) fn wraps(
                     centre: r3(&centre),
                     axis: Some(r3(&axis)),
                     radius: round_sig(c.radius),
+                    // DAS4's own length: the cylinder spans 6 cm either side of its centre
+                    // (23 mm below GH), so the scapular origins, when the elevated arm brings
+                    // them over the shaft's axis, lie beyond its end (Decision D60).
+                    length: c.length.map(round_sig),
                     source: format!(
                         "DAS4 wrap cylinder (humerus_r), {what}, centre and axis carried into the humerus \
-                         frame; axis {:.1}° from the GH–EJC axis (Decision D60)",
+                         frame, DAS4's length; axis {:.1}° from the GH–EJC axis (Decision D60)",
                         axis.dot(&Vec3::x()).abs().clamp(0.0, 1.0).acos().to_degrees()
                     ),
                 },

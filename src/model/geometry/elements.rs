@@ -50,6 +50,9 @@ pub struct WrapSurface {
     pub axis: Vec3,
     /// Radius [m].
     pub radius: f64,
+    /// Half its length along the axis [m], centred on `centre` (cylinders; infinite if the
+    /// asset gives no length).
+    pub half_length: f64,
 }
 
 /// How the scapula was moved to satisfy the ribcage constraint.

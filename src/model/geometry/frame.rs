@@ -32,6 +32,7 @@ pub fn element_path(e: &Element, wraps: &[WrapSurface], poses: &BonePoses) -> Mu
                 point: wp.apply(&w.centre),
                 axis: wp.rot * w.axis,
                 radius: w.radius,
+                half_length: w.half_length,
             },
         };
         let side = wp.rot * ew.side;

@@ -93,6 +93,7 @@ impl Model {
                 centre: Vec3::from(w.centre) * scale,
                 axis: w.axis.map(Vec3::from).unwrap_or_else(Vec3::z).normalize(),
                 radius: w.radius * scale,
+                half_length: w.length.map_or(f64::INFINITY, |l| 0.5 * l * scale),
             })
             .collect();
         let elements = asset
