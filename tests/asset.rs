@@ -91,7 +91,7 @@ fn attachments_on_anatomically_right_bones() {
     for n in [20, 21, 22] {
         assert_eq!(a.elements[n - 1].wrap.as_deref(), Some("deltoid_head"));
     }
-    // The cuff (Decision D60): infraspinatus and teres minor behind DAS4's shaft cylinders,
+    // The cuff (Decision D66): infraspinatus and teres minor behind DAS4's shaft cylinders,
     // subscapularis II–III in front of the same shaft cylinder, subscapularis I and the
     // supraspinatus over the head sphere.
     for (n, wrap) in [

@@ -255,7 +255,7 @@ fn wrapping_outside_and_tangent() {
                     let l = path.points.iter().rposition(|q| q.on_wrap).unwrap_or(k);
                     for (a, b) in [(k - 1, k), (l + 1, l)] {
                         // Over the rim of a finite cylinder's end the path bends at the edge:
-                        // no tangent there (docs/model.md §4.5.4, D60).
+                        // no tangent there (docs/model.md §4.5.4, D66).
                         if on_rim(&m, &f, wi, &path.points[b].p) {
                             rim += 1;
                             continue;

@@ -457,7 +457,7 @@ struct RotationRow {
     /// the cuff's rotators, which keep their function over the whole range (Hik & Ackland
     /// 2019); 0.3 cm for the supraspinatus, published as changing its sense with the plane, and
     /// for latissimus, pectoralis major and teres major, which the model, unlike DAS4 (its
-    /// `ter_lat_pec` cylinder), does not wrap (docs/model.md §4.5.8, D60).
+    /// `ter_lat_pec` cylinder), does not wrap (docs/model.md §4.5.8, D66).
     tolerance: f64,
     source: &'static str,
 }
@@ -481,10 +481,10 @@ const ROTATION_MAX_CM: f64 = 3.5;
 /// the test requires them to stay outside somewhere, so that a fix updates the table and the
 /// Decision. Subscapularis I (26) keeps the head sphere (its DAS4 insertion lies 1.7 cm medial
 /// of the shaft axis, reached from in front: round the shaft cylinder it went the long way
-/// round), where it still turns external rotator (docs/model.md §4.5.8, D60).
-const ROTATION_OUTSIDE: &[(usize, &str)] = &[(26, "D60")];
+/// round), where it still turns external rotator (docs/model.md §4.5.8, D66).
+const ROTATION_OUTSIDE: &[(usize, &str)] = &[(26, "D66")];
 
-/// The axial-rotation table (docs/model.md §4.5.8, Decision D60).
+/// The axial-rotation table (docs/model.md §4.5.8, Decision D66).
 const ROTATION_TABLE: &[RotationRow] = &[
     RotationRow {
         elements: &[26],
@@ -625,7 +625,7 @@ fn axial_rotation_moment_arms_keep_their_published_sense() {
         if !outside {
             out.push(format!(
                 "element {e} is now inside its axial-rotation row: drop it from ROTATION_OUTSIDE \
-                 and D60 (docs/model.md §11.1)"
+                 and D66 (docs/model.md §11.1)"
             ));
         }
     }

@@ -1,4 +1,4 @@
-//! Every ordinary posture held (issue 36 item 2; docs/model.md §5.5.5 and Decision D60): over
+//! Every ordinary posture held (issue 36 item 2; docs/model.md §5.5.5 and Decision D66): over
 //! the posture grid — plane of elevation −30…150° by 15°, elevation 0…150° by 10°, axial
 //! rotation −60…60° by 30°, elbow 0…120° by 30° — the static hold solves with no load and with
 //! 2 kg in the hand at ϑ = 1.0, for the mean male and the 5th-percentile female. A posture may
@@ -70,10 +70,10 @@ fn unsolved(
 }
 
 ///
-/// Not met yet (issue 36 item 2 open): after D60, 816 of the 20 800 holds are not solved (497
+/// Not met yet (issue 36 item 2 open): after D66, 816 of the 20 800 holds are not solved (497
 /// for the 5th-percentile female, 319 for the mean male; 424 on the arm's torque about z, 249
 /// about y; most at full internal or external rotation, ±60°, and above 100° of elevation).
-/// Counted with subscapularis I on the shaft cylinder, an intermediate state of D60, and not
+/// Counted with subscapularis I on the shaft cylinder, an intermediate state of D66, and not
 /// counted again since it went back to the head sphere. Run with `--ignored` to list them.
 #[test]
 #[ignore = "issue 36 item 2: ordinary static holds not solved yet (816 of 20 800 at the last count)"]

@@ -160,8 +160,13 @@ impl ShoulderApp {
     /// and a bad one leaves the current trial as it was, with the error shown.
     pub fn open_motion_file(&mut self, path: &Path) {
         let map = crate::motion::landmarks::LandmarkMap::default();
-        let loaded =
-            crate::motion::load_motion_file(path, &map, crate::motion::DEFAULT_MAX_GAP_FRAMES);
+        // The scenario's axis convention (`motion_options.axes`; None: read from the thorax).
+        let loaded = crate::motion::load_motion_file_in(
+            path,
+            &map,
+            crate::motion::DEFAULT_MAX_GAP_FRAMES,
+            self.settings.scenario.motion_options.axes,
+        );
         self.accept_motion_file(path, loaded.map(|_| ()));
     }
 
@@ -185,16 +190,61 @@ impl ShoulderApp {
         }
     }
 
+    /// Open a scenario file (`.toml` or `.json`, [`crate::scenario::file`]): the scenario
+    /// replaces the current one; a bad file leaves it as it was, with the error (file, key,
+    /// range) shown.
+    pub fn open_scenario_file(&mut self, path: &Path) {
+        match crate::scenario::file::from_file(path) {
+            Ok(s) => {
+                self.set_scenario(s);
+                self.error = None;
+                self.status = format!("opened the scenario {}", path.display());
+            }
+            Err(e) => self.error = Some(format!("cannot open the scenario: {e}")),
+        }
+    }
+
+    /// Open a scenario file read in memory (the browser's picker: its JSON form), as
+    /// [`ShoulderApp::open_scenario_file`]. A motion file it names is opened beside it with
+    /// the picker.
+    pub fn open_scenario_bytes(&mut self, name: &str, bytes: &[u8]) {
+        let read = crate::scenario::file::format_of(Path::new(name)).and_then(|format| {
+            let text = String::from_utf8_lossy(bytes);
+            crate::scenario::file::from_str(&text, format, name)
+        });
+        match read {
+            Ok(s) => {
+                self.set_scenario(s);
+                self.error = None;
+                self.status = format!("opened the scenario {name}");
+            }
+            Err(e) => self.error = Some(format!("cannot open the scenario: {e}")),
+        }
+    }
+
+    /// The current scenario as a scenario file's text, and its file name
+    /// (`shoulderlab_scenario.toml`, or `.json` in the browser).
+    pub fn scenario_file_text(&self) -> (String, String) {
+        let format = super::platform::SCENARIO_FORMAT;
+        let name = format!("shoulderlab_scenario.{}", format.extension());
+        let s = crate::scenario::file::relative_to_file(
+            &self.settings.scenario,
+            &self.settings.export_dir.join(&name),
+        );
+        (name, crate::scenario::file::to_string(&s, format))
+    }
+
     /// Open a motion file read in memory (the browser's picker) through the same parser and
     /// the same error path as [`ShoulderApp::open_motion_file`].
     pub fn open_motion_bytes(&mut self, name: &str, bytes: &[u8]) {
         let map = crate::motion::landmarks::LandmarkMap::default();
         let path = PathBuf::from(name);
-        let loaded = crate::motion::load_motion_bytes(
+        let loaded = crate::motion::load_motion_bytes_in(
             name,
             bytes,
             &map,
             crate::motion::DEFAULT_MAX_GAP_FRAMES,
+            self.settings.scenario.motion_options.axes,
         )
         .map(|l| self.solver.add_memory_file(path.clone(), l.motion));
         let same = self.settings.scenario.file.as_deref() == Some(path.as_path());

@@ -5,7 +5,8 @@
 //! row ([`study_row`]), as cells.
 //!
 //! # Columns (in this order)
-//! `subject, azimuth, elevation, distance, load_pct, load_kg, theta`,
+//! `subject, sex, stature_m, mass_kg, strength_nm` (the subject's name and measures: a preset's
+//! or the user's own, issue 31), `azimuth, elevation, distance, load_pct, load_kg, theta`,
 //! `hand_force_x_n, hand_force_y_n, hand_force_z_n` (the external hand force on the hand, lab
 //! frame, docs/model.md §3.4; 0 when none), then
 //! `norm_max_torque, norm_mean_torque, norm_integrated_torque` (dynamic resultant shoulder torque
@@ -19,14 +20,15 @@
 use super::format::cell;
 use crate::dynamics::HandForce;
 use crate::model::asset::{snake_case, ELEMENT_NAMES, N_ELEMENTS};
+use crate::model::subject::{Sex, Subject};
 use crate::motion::reach::Target;
 use crate::pipeline::Evaluation;
 
 /// The condition columns of a study row.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Condition {
-    /// Subject preset name.
-    pub subject: String,
+    /// The subject (its name and measures).
+    pub subject: Subject,
     /// Target (synthesized reach).
     pub target: Target,
     /// Load as given [% of strength] (NaN when given in kg).
@@ -46,6 +48,10 @@ pub fn element_stem(i: usize) -> String {
 pub fn study_header() -> Vec<String> {
     let mut h: Vec<String> = [
         "subject",
+        "sex",
+        "stature_m",
+        "mass_kg",
+        "strength_nm",
         "azimuth",
         "elevation",
         "distance",
@@ -85,7 +91,14 @@ pub fn study_row(c: &Condition, eval: &Evaluation) -> Vec<String> {
     let s = &eval.summary;
     let num = |v: Option<f64>| v.map_or_else(String::new, cell);
     let mut r = vec![
-        c.subject.clone(),
+        c.subject.name.clone(),
+        match c.subject.sex {
+            Sex::Male => "male".to_string(),
+            Sex::Female => "female".to_string(),
+        },
+        c.subject.stature_m.to_string(),
+        c.subject.mass_kg.to_string(),
+        c.subject.strength_nm.to_string(),
         c.target.azimuth_deg.to_string(),
         c.target.elevation_deg.to_string(),
         c.target.distance_pct.to_string(),
@@ -111,4 +124,43 @@ pub fn study_row(c: &Condition, eval: &Evaluation) -> Vec<String> {
     r.extend(s.peak_nmfp.iter().map(|v| cell(*v)));
     r.extend(s.hold_nmfp.iter().map(|v| cell(*v)));
     r
+}
+
+/// The first line of a shard's table (`crate::study`): `# shoulderlab study part: shard K/N of
+/// C conditions; STUDY` where STUDY is the study's identity (`crate::study::StudySpec::id`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PartPreamble {
+    /// The study's identity.
+    pub study: String,
+    /// K.
+    pub shard_index: usize,
+    /// N.
+    pub shard_count: usize,
+    /// Conditions of the whole study.
+    pub conditions: usize,
+}
+
+/// The prefix of a shard's first line.
+pub const PART_PREFIX: &str = "# shoulderlab study part: shard ";
+
+/// The preamble line of a shard's table, with its newline.
+pub fn part_preamble(p: &PartPreamble) -> String {
+    format!(
+        "{PART_PREFIX}{}/{} of {} conditions; {}\n",
+        p.shard_index, p.shard_count, p.conditions, p.study
+    )
+}
+
+/// The preamble of a shard's first line ([`part_preamble`]); `None` if it is not one.
+pub fn parse_part_preamble(line: &str) -> Option<PartPreamble> {
+    let rest = line.strip_prefix(PART_PREFIX)?;
+    let (shard, rest) = rest.split_once(" of ")?;
+    let (k, n) = shard.split_once('/')?;
+    let (conditions, study) = rest.split_once(" conditions; ")?;
+    Some(PartPreamble {
+        study: study.to_string(),
+        shard_index: k.parse().ok()?,
+        shard_count: n.parse().ok()?,
+        conditions: conditions.parse().ok()?,
+    })
 }

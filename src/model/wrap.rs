@@ -425,7 +425,7 @@ fn wrap_cylinder(
         Winding::CounterClockwise => 1.0,
         Winding::Clockwise => -1.0,
     };
-    // A finite cylinder (docs/model.md §4.5.4, Decision D60): an attachment beyond one end may
+    // A finite cylinder (docs/model.md §4.5.4, Decision D66): an attachment beyond one end may
     // lie over the axis (no tangent from it), or its tangent point may fall beyond the end;
     // the path then comes over that end's rim ([`rim_path`]), or, where the straight line
     // passes clear of the solid beyond the end, is straight.

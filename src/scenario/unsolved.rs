@@ -52,17 +52,11 @@ pub enum Surface {
     /// A trial's command line (`run`, `evaluate`): `--load`, `--hand-force`, `--theta`,
     /// `--bound-scale`, `--disable`.
     CommandLine,
-    /// The `pose` command, which takes `--load`, `--hand-force` and `--theta` only.
+    /// The `pose` command: since the one argument grammar (issue 32) it takes every scenario
+    /// flag, so its advice is the command line's, said of a posture.
     Pose,
     /// The app's sliders and lists.
     App,
-}
-
-impl Surface {
-    /// Whether this surface lets the user scale the muscle bounds and disable elements.
-    fn edits_muscles(self) -> bool {
-        !matches!(self, Surface::Pose)
-    }
 }
 
 /// The report on `eval`'s unsolved frames, its advice naming the command line's options;
@@ -195,7 +189,7 @@ fn advice(s: &Trial, load_kg: f64, surface: Surface, limits: &Limits<'_>) -> Str
         ));
     }
     let disabled = s.params.disabled.iter().filter(|d| **d).count();
-    if disabled > 0 && surface.edits_muscles() {
+    if disabled > 0 {
         causes.push(format!(
             "{disabled} of 38 elements are disabled ({}): enable some",
             name("--disable", "the muscle list's check boxes")
@@ -207,7 +201,7 @@ fn advice(s: &Trial, load_kg: f64, surface: Surface, limits: &Limits<'_>) -> Str
         .iter()
         .copied()
         .fold(f64::INFINITY, f64::min);
-    if scale < 1.0 && surface.edits_muscles() {
+    if scale < 1.0 {
         causes.push(format!(
             "the muscle bounds are scaled by {scale} ({}): raise it",
             name(
@@ -337,14 +331,15 @@ mod tests {
     }
 
     #[test]
-    fn pose_advice_names_only_what_pose_takes() {
+    fn pose_advice_names_what_pose_takes() {
+        // `pose` takes every scenario flag (one grammar), the muscle edits included.
         let mut t = posture_trial(Load::Kg(2.0), 0.7);
         t.params.bound_scale = vec![0.5; crate::model::asset::N_ELEMENTS];
         t.params.disabled[3] = true;
+        // The edits that weakened the model are what to undo first, on `pose` as on `run`.
         let a = advice(&t, 2.0, Surface::Pose, &NO_LIMITS);
-        assert!(a.contains("--load") && a.contains("--theta"), "{a}");
         assert!(
-            !a.contains("--bound-scale") && !a.contains("--disable"),
+            a.contains("--bound-scale") && a.contains("--disable"),
             "{a}"
         );
         let b = advice(&t, 2.0, Surface::CommandLine, &NO_LIMITS);

@@ -107,12 +107,12 @@ pub(super) fn wraps(
     if let Some(w) = forearm_cylinder("ulna_r", &data.elbow_circ, "`elbow_circ`") {
         wraps.insert("elbow_flexors".to_string(), w);
     }
-    // DAS4's own wraps of infraspinatus and teres minor (Decision D60): cylinders along the
+    // DAS4's own wraps of infraspinatus and teres minor (Decision D66): cylinders along the
     // humeral shaft, below the head, round whose posterior side the tendons run to the greater
     // tuberosity whatever the axial rotation.
     // And the subscapularis round the front of the same shaft cylinder as the infraspinatus
     // (DAS4's `infra_cyl` centre, axis and radius; DAS4 wraps subscapularis on the head sphere
-    // `inf_sup_sub` with no side, D60): its tendon crosses the front of the head to the lesser
+    // `inf_sup_sub` with no side, D66): its tendon crosses the front of the head to the lesser
     // tuberosity, and the fixed winding about the long axis keeps it an internal rotator.
     for (name, c, what) in [
         ("infra_cyl", &data.infra_cyl, "DAS4's infraspinatus wrap"),
@@ -134,11 +134,11 @@ pub(super) fn wraps(
                     radius: round_sig(c.radius),
                     // DAS4's own length: the cylinder spans 6 cm either side of its centre
                     // (23 mm below GH), so the scapular origins, when the elevated arm brings
-                    // them over the shaft's axis, lie beyond its end (Decision D60).
+                    // them over the shaft's axis, lie beyond its end (Decision D66).
                     length: c.length.map(round_sig),
                     source: format!(
                         "DAS4 wrap cylinder (humerus_r), {what}, centre and axis carried into the humerus \
-                         frame, DAS4's length; axis {:.1}° from the GH–EJC axis (Decision D60)",
+                         frame, DAS4's length; axis {:.1}° from the GH–EJC axis (Decision D66)",
                         axis.dot(&Vec3::x()).abs().clamp(0.0, 1.0).acos().to_degrees()
                     ),
                 },
@@ -189,7 +189,7 @@ pub(super) fn designated_wrap(number: usize) -> (Option<&'static str>, Option<[f
         20 => (Some("deltoid_head"), Some([-0.3, 0.0, 1.0])), // middle deltoid: over the top-lateral head
         21 => (Some("deltoid_head"), Some([0.0, -1.0, 0.6])), // posterior deltoid: behind the head
         22 => (Some("deltoid_head"), Some([0.0, 1.0, 0.6])), // anterior deltoid: in front of the head
-        // Rotator cuff (Decision D60). Infraspinatus and teres minor wrap DAS4's own cylinders
+        // Rotator cuff (Decision D66). Infraspinatus and teres minor wrap DAS4's own cylinders
         // along the shaft, on the side DAS4's quadrant names (filled in from the cylinder by
         // `quadrant_sides`): behind. The subscapularis wraps the same shaft cylinder in front,
         // on its way to the lesser tuberosity; the supraspinatus keeps the head sphere, over the
