@@ -592,10 +592,8 @@ fn axial_rotation_moment_arms_keep_their_published_sense() {
                         row.source
                     ));
                     let sense_here = row.sense_at.contains(&abduction);
-                    if ROTATION_OUTSIDE.iter().any(|(k, _)| *k == e) {
-                        if abduction == 0.0 {
-                            known_outside.push((e, false));
-                        }
+                    if ROTATION_OUTSIDE.iter().any(|(k, _)| *k == e) && abduction == 0.0 {
+                        known_outside.push((e, false));
                     }
                     for (rot, v) in &values {
                         let wrong_sense = sense_here

@@ -14,9 +14,12 @@ use shoulderlab::model::geometry::Posture;
 use shoulderlab::model::subject::Subject;
 use shoulderlab::pipeline::{MotionSource, Pipeline, Trial};
 
-/// Postures a person demonstrably cannot hold, with the source (plane, elevation, rotation,
-/// elbow [°], and why). None is needed today.
-const EXCEPTIONS: &[((i32, i32, i32, i32), &str)] = &[];
+/// A grid posture: plane, elevation, axial rotation, elbow [°].
+type GridPosture = (i32, i32, i32, i32);
+
+/// Postures a person demonstrably cannot hold, with the source (the posture and why). None is
+/// needed today.
+const EXCEPTIONS: &[(GridPosture, &str)] = &[];
 
 fn grid() -> Vec<(i32, i32, i32, i32)> {
     let mut out = Vec::new();
