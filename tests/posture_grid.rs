@@ -148,10 +148,15 @@ fn gh_forces(subject: &Subject, load: Load, walk: &[Posture]) -> Vec<Option<f64>
 /// contact force of the static holds changes by no more than 3 % of its value plus 5 N per
 /// degree, for both mean subjects.
 ///
-/// Not met yet (issue 36 item 4 open): the model's force rises smoothly but steeply from the
-/// hanging arm (about 17 N per degree over the first 20° of abduction for the mean male,
-/// against the 5–15 N the rule allows at those low values) and falls by up to 44 N per degree
-/// past 130°. Run with `--ignored` to see every step.
+/// Not met yet (issue 36 item 4 open; counted 2026-12-25 after the merge with main): 78 steps
+/// over the rule (male-mean abduction 24, flexion 16; female-mean 23, 15). The force rises
+/// smoothly but steeply from the hanging arm (about 17 N per degree over the first 25° of
+/// abduction for the mean male, against the 5–16 N the rule allows at those low values) and
+/// falls by up to 44 N per degree past 130°; two are not smooth: the first degree of flexion
+/// (231 → 162 N male, 228 → 139 N female: at 0° elevation the plane of elevation is
+/// undefined, and the hold at plane 90° differs from the one at plane 0°) and a bump at 67°
+/// of flexion (1024 → 1081 → 1021 N male, 930 → 880 N female). Run with `--ignored` to see
+/// every step.
 #[test]
 #[ignore = "issue 36 item 4: the force's rise from the hanging arm is steeper than 3 % + 5 N per degree"]
 fn gh_force_is_smooth_over_slow_abduction_and_flexion_walks() {

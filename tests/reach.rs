@@ -389,6 +389,75 @@ fn grid_reaches_are_smooth_comfortable_and_in_range() {
     eprintln!("largest (frame rotation − 1°) / mean reach rotation: {worst_ratio:.2}");
 }
 
+/// Issue 36 item 6: the synthesized reach's joint speeds are continuous: for every bone, no
+/// frame-to-frame change of its angular speed (the change of its per-frame turn) is larger
+/// than its mean speed over the reach phase, over the 26 grid targets × every preset.
+#[test]
+fn grid_reach_speeds_are_continuous() {
+    let mut failures = Vec::new();
+    let mut worst = (0.0f64, String::new());
+    for (subject, t, model, trial) in grid_trials() {
+        let poses: Vec<_> = trial.postures.iter().map(|p| model.pose(p).0).collect();
+        for bone in [Bone::Thorax, Bone::Humerus, Bone::Forearm, Bone::Hand] {
+            let ang = shoulderlab::motion::reach::bone_turns_deg(&poses, bone);
+            let reach: Vec<f64> = ang
+                .iter()
+                .zip(&trial.phases[1..])
+                .filter(|(_, p)| **p == Phase::Reach)
+                .map(|(a, _)| *a)
+                .collect();
+            let mean = reach.iter().sum::<f64>() / reach.len() as f64;
+            if mean < 1e-6 {
+                continue;
+            }
+            let (k, change) = ang
+                .windows(2)
+                .enumerate()
+                .map(|(k, w)| (k, (w[1] - w[0]).abs()))
+                .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
+            if change / mean > worst.0 {
+                worst = (
+                    change / mean,
+                    format!(
+                        "{} A{} E{} D{} {bone:?} frame {}: {:.2}° → {:.2}° (mean {mean:.2}°)",
+                        subject.name,
+                        t.azimuth_deg,
+                        t.elevation_deg,
+                        t.distance_pct,
+                        k + 1,
+                        ang[k],
+                        ang[k + 1]
+                    ),
+                );
+            }
+            if change > mean {
+                failures.push(format!(
+                    "{} A{} E{} D{}: {bone:?} speed changes by {change:.2}° per frame at frame {} \
+                     (turns {:.2}° → {:.2}°; mean {mean:.2}°)",
+                    subject.name,
+                    t.azimuth_deg,
+                    t.elevation_deg,
+                    t.distance_pct,
+                    k + 1,
+                    ang[k],
+                    ang[k + 1]
+                ));
+            }
+        }
+    }
+    eprintln!(
+        "largest speed change / mean speed: {:.2} ({})",
+        worst.0, worst.1
+    );
+    assert!(
+        failures.is_empty(),
+        "{} bones of {} reaches change speed abruptly:\n{}",
+        failures.len(),
+        grid_trials().len(),
+        failures.join("\n")
+    );
+}
+
 /// The peak dynamic shoulder torque of every grid trial (26 targets × 3 loads × every preset)
 /// stays within 1.25 × its static peak (a self-paced reach; issue 14).
 #[test]
