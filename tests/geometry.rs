@@ -379,6 +379,90 @@ fn path_lengths_continuous_over_posture_walks() {
     assert!(all.is_empty(), "path lengths jump:\n{}", all.join("\n"));
 }
 
+/// The largest change of each wrapped element's length per 1° step along a walk, and where.
+fn one_degree_steps(
+    m: &Model,
+    at: &dyn Fn(f64) -> Posture,
+    range: (f64, f64),
+    wrapped: &[usize],
+) -> Vec<(usize, f64, f64)> {
+    let lengths = |x: f64| -> Vec<f64> { m.frame(&at(x)).paths.iter().map(|p| p.length).collect() };
+    let n = (range.1 - range.0).round() as usize;
+    let mut worst: Vec<(usize, f64, f64)> = wrapped.iter().map(|&i| (i, range.0, 0.0)).collect();
+    let mut l0 = lengths(range.0);
+    for k in 1..=n {
+        let x = range.0 + k as f64;
+        let l1 = lengths(x);
+        for w in &mut worst {
+            let d = (l1[w.0] - l0[w.0]).abs();
+            if d > w.2 {
+                *w = (w.0, x - 0.5, d);
+            }
+        }
+        l0 = l1;
+    }
+    worst
+}
+
+#[test]
+fn wrapped_lengths_change_smoothly_in_one_degree_walks() {
+    // docs/model.md §4.5.4, Decision D68: over ordinary postures (plane 0–110°, elevation
+    // 10–130°, axial rotation −60…60°, elbow 30°) no wrapped element's length changes by more
+    // than 5 mm in a 1° step of elevation or axial rotation — a muscle–tendon unit of the
+    // shoulder changes by at most about 1 mm/° (its moment arm, ≤ 5 cm, times π/180). A
+    // wrapping rule that sends a path the long way round a cylinder, or onto the other side of
+    // it, shows here as a step of centimetres.
+    let m = model(1.0);
+    let wrapped: Vec<usize> = m
+        .elements
+        .iter()
+        .enumerate()
+        .filter(|(_, e)| e.wrap.is_some())
+        .map(|(i, _)| i)
+        .collect();
+    assert!(wrapped.len() > 10);
+    let p = |plane: f64, elev: f64, axial: f64| {
+        Posture::from_degrees(plane, elev, axial, 30.0, 0.0, 0.0).expect("range")
+    };
+    const LIMIT: f64 = 0.005;
+    let mut bad = Vec::new();
+    let mut walks = 0;
+    for plane in [0.0, 30.0, 60.0, 90.0, 110.0] {
+        for elev in [10.0, 30.0, 50.0, 70.0, 90.0, 130.0] {
+            walks += 1;
+            for (i, x, d) in one_degree_steps(&m, &|x| p(plane, elev, x), (-60.0, 60.0), &wrapped) {
+                if d > LIMIT {
+                    bad.push(format!(
+                        "element {}: {:.1} mm at rotation {x}° (plane {plane}°, elevation {elev}°)",
+                        i + 1,
+                        d * 1e3
+                    ));
+                }
+            }
+        }
+        for axial in [-60.0, -45.0, -30.0, 0.0, 30.0, 60.0] {
+            walks += 1;
+            for (i, x, d) in one_degree_steps(&m, &|x| p(plane, x, axial), (10.0, 130.0), &wrapped)
+            {
+                if d > LIMIT {
+                    bad.push(format!(
+                        "element {}: {:.1} mm at elevation {x}° (plane {plane}°, rotation {axial}°)",
+                        i + 1,
+                        d * 1e3
+                    ));
+                }
+            }
+        }
+    }
+    assert_eq!(walks, 60);
+    assert!(
+        bad.is_empty(),
+        "{} length steps over 5 mm/°:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+}
+
 #[test]
 fn posterior_deltoid_passes_behind_the_head_in_cross_body_reach() {
     let m = model(1.0);
