@@ -411,74 +411,29 @@ fn wrap_cylinder(
     winding: Option<Winding>,
     side: &Vec3,
 ) -> Option<Wrap> {
-    // Decision D68 (docs/model.md §4.5.4), as OpenSim's WrapCylinder without a quadrant and
-    // the obstacle-set method (Garner & Pandy 2000): the path wraps only when the straight
-    // line passes through the solid (finite) cylinder; it then goes the shorter way round. At
-    // the line's grazing the shorter way's arc shrinks to nothing, so the wrapped length meets
-    // the straight one; where the line passes over the axis the two ways are equally long, so
-    // the length stays continuous as the path changes side; and no path goes the long way
-    // round. The designated sense only breaks a tie.
-    if !cylinder_hits(p0, axis, r, half, m1, m2) {
-        return None;
-    }
+    // Dissertation eqs 3.6–3.7 (Charlton & Johnson 2001): tangents in the plane normal to the
+    // axis, a helical geodesic on the surface; unrolled, the whole path is a straight line, so
+    // the axial coordinate grows linearly with the projected path length.
     let frame = cross_section(axis);
     let ways = cylinder_ways(p0, &frame, r, m1, m2);
-    // Grazing (the ray cast and the tangent construction may disagree by rounding): where one
-    // way does not touch, the projected line passes clear of the circle.
-    let over_axis = (0..2).any(|i| ways.h[i].abs() > half && ways.d[i] <= r);
-    if !over_axis && (ways.ccw.1 <= 0.0 || ways.cw.1 >= 0.0) {
-        return None;
-    }
-    let designated = winding.unwrap_or_else(|| facing(&ways, &frame, side));
-    let ccw = cylinder_way(p0, &frame, (r, half), m1, m2, &ways, 1.0);
-    let cw = cylinder_way(p0, &frame, (r, half), m1, m2, &ways, -1.0);
-    let (points, length) = match (ccw, cw) {
-        (Some(a), Some(b)) => {
-            let ccw_first = match designated {
-                Winding::CounterClockwise => a.1 <= b.1,
-                Winding::Clockwise => a.1 < b.1,
-            };
-            if ccw_first {
-                a
-            } else {
-                b
-            }
-        }
-        (Some(a), None) => a,
-        (None, Some(b)) => b,
-        (None, None) => return None,
-    };
-    Some(Wrap {
-        state: WrapState::Wrapped,
-        points,
-        length,
-        split: None,
-    })
-}
-
-/// One way round a cylinder (`sense` +1 counter-clockwise about the axis, −1 clockwise) for a
-/// segment whose straight line passes through it: the helical geodesic between the tangent
-/// points (dissertation eqs 3.6–3.7, Charlton & Johnson 2001: unrolled, the path is a straight
-/// line, so the axial coordinate grows linearly with the projected path length), or, on a
-/// finite cylinder where an attachment beyond an end lies over the axis or a tangent point
-/// falls beyond an end, the path over that end's rim ([`rim_path`]). `None` where that way
-/// does not touch the cylinder or both ends would be passed (no wrap, as OpenSim's
-/// WrapCylinder).
-fn cylinder_way(
-    p0: &Vec3,
-    frame: &(Vec3, Vec3, Vec3),
-    (r, half): (f64, f64),
-    m1: &Vec3,
-    m2: &Vec3,
-    ways: &CylinderWays,
-    sense: f64,
-) -> Option<(Vec<Vec3>, f64)> {
+    let winding = winding.unwrap_or_else(|| facing(&ways, &frame, side));
     let (ax, u, v) = frame;
     let dir2 = |t: f64| u * t.cos() + v * t.sin();
     let [d1, d2] = ways.d;
     let [h1, h2] = ways.h;
+    let sense = match winding {
+        Winding::CounterClockwise => 1.0,
+        Winding::Clockwise => -1.0,
+    };
+    // A finite cylinder (docs/model.md §4.5.4, Decision D66): an attachment beyond one end may
+    // lie over the axis (no tangent from it), or its tangent point may fall beyond the end;
+    // the path then comes over that end's rim ([`rim_path`]), or, where the straight line
+    // passes clear of the solid beyond the end, is straight.
     let beyond = |d: f64, h: f64| h.abs() > half && d <= r;
-    let (start, sweep) = if sense > 0.0 { ways.ccw } else { ways.cw };
+    let (start, sweep) = match winding {
+        Winding::CounterClockwise => ways.ccw,
+        Winding::Clockwise => ways.cw,
+    };
     let (rim1, rim2, hc1, hc2) = if beyond(d1, h1) || beyond(d2, h2) {
         (
             beyond(d1, h1),
@@ -487,7 +442,15 @@ fn cylinder_way(
             half.copysign(h2),
         )
     } else {
-        if sweep * sense <= 0.0 {
+        // The way in the given sense touches the cylinder unless the projected chord passes
+        // clear of it on that side (then its sweep has the wrong sign: the straight line is
+        // kept). When the chord passes on the other side or through the circle, the path goes
+        // round in the given sense (the quadrant rule).
+        let touches = match winding {
+            Winding::CounterClockwise => sweep > 0.0,
+            Winding::Clockwise => sweep < 0.0,
+        };
+        if !touches {
             return None;
         }
         let l1 = (d1 * d1 - r * r).max(0.0).sqrt();
@@ -502,15 +465,20 @@ fn cylinder_way(
             // An attachment beyond an end: the path over that end's rim may be shorter.
             if h1.abs() > half || h2.abs() > half {
                 let rim = if h1.abs() > half {
-                    rim_path(p0, frame, r, half.copysign(h1), m1, m2, sense)
+                    rim_path(p0, &frame, r, half.copysign(h1), m1, m2, sense)
                 } else {
-                    rim_path(p0, frame, r, half.copysign(h2), m2, m1, -sense).map(|(mut p, l)| {
+                    rim_path(p0, &frame, r, half.copysign(h2), m2, m1, -sense).map(|(mut p, l)| {
                         p.reverse();
                         (p, l)
                     })
                 };
-                if let Some(found) = rim.filter(|(_, rl)| *rl < length) {
-                    return Some(found);
+                if let Some((points, rl)) = rim.filter(|(_, rl)| *rl < length) {
+                    return Some(Wrap {
+                        state: WrapState::Wrapped,
+                        points,
+                        length: rl,
+                        split: None,
+                    });
                 }
             }
             let mut points = Vec::with_capacity(ARC_SEGMENTS + 1);
@@ -520,7 +488,12 @@ fn cylinder_way(
                 let h = h1 + dh * (l1 + arc * f) / l2d;
                 points.push(p0 + dir2(t) * r + ax * h);
             }
-            return Some((points, length));
+            return Some(Wrap {
+                state: WrapState::Wrapped,
+                points,
+                length,
+                split: None,
+            });
         }
         // A tangent point beyond an end: the path comes over the rim of the end that the
         // attachment lies beyond (the other attachment's tangent point may be beyond it too).
@@ -531,17 +504,23 @@ fn cylinder_way(
             half.copysign(h2),
         )
     };
-    // Both ends beyond the cylinder's length, or neither: no wrap (as OpenSim's WrapCylinder).
-    if rim1 == rim2 {
+    // Both ends beyond the cylinder's length: no wrap (as OpenSim's WrapCylinder).
+    if rim1 == rim2 || !cylinder_hits(p0, &ax, r, half, m1, m2) {
         return None;
     }
-    if rim1 {
-        rim_path(p0, frame, r, hc1, m1, m2, sense)
+    let (points, length) = if rim1 {
+        rim_path(p0, &frame, r, hc1, m1, m2, sense)?
     } else {
-        let (mut points, length) = rim_path(p0, frame, r, hc2, m2, m1, -sense)?;
+        let (mut points, length) = rim_path(p0, &frame, r, hc2, m2, m1, -sense)?;
         points.reverse();
-        Some((points, length))
-    }
+        (points, length)
+    };
+    Some(Wrap {
+        state: WrapState::Wrapped,
+        points,
+        length,
+        split: None,
+    })
 }
 
 /// The shortest path from `m1`, beyond the end of a finite cylinder at axial height `hc`, to
@@ -726,9 +705,7 @@ mod tests {
     }
 
     #[test]
-    fn cylinder_wraps_only_a_line_through_it_and_the_short_way() {
-        // Decision D68: straight wherever the line passes clear, on either side; through the
-        // cylinder, the shorter way; over the axis (a tie), the designated sense.
+    fn cylinder_quadrant_rule_wraps_a_line_on_the_wrong_side() {
         let (p0, axis, r) = (Vec3::zeros(), Vec3::z(), 0.02);
         let obs = Obstacle::Cylinder {
             point: p0,
@@ -736,66 +713,24 @@ mod tests {
             radius: r,
             half_length: f64::INFINITY,
         };
-        let at = |y: f64| (Vec3::new(-0.1, y, -0.01), Vec3::new(0.1, y, 0.01));
-        let (a, b) = at(0.03);
-        let sense = winding_toward(&p0, &axis, r, &a, &b, &Vec3::y());
-        for y in [0.03, -0.03] {
-            let (m1, m2) = at(y);
-            let w = wrap_segment(&obs, &m1, &m2, &Vec3::y(), Some(sense));
-            assert_eq!(w.state, WrapState::Clear, "clear at y = {y}");
-            assert_eq!(w.length, (m2 - m1).norm());
-        }
-        for (y, over_plus_y) in [(0.005, true), (-0.005, false), (0.0, true)] {
-            let (m1, m2) = at(y);
-            let w = wrap_segment(&obs, &m1, &m2, &Vec3::y(), Some(sense));
-            assert_eq!(w.state, WrapState::Wrapped, "wraps at y = {y}");
-            let mid = w.points[ARC_SEGMENTS / 2];
-            assert_eq!(mid.y > 0.0, over_plus_y, "side at y = {y}: {mid:?}");
-            // The short way: less than half round.
-            let (t1, t2) = (w.points[0], w.points[ARC_SEGMENTS]);
-            let turn = t1.xy().angle(&t2.xy());
-            assert!(turn < std::f64::consts::PI - 1.0, "turn {turn} at y = {y}");
-        }
-        // The same cylinder, finite, and a line past its end: straight.
-        let short = Obstacle::Cylinder {
-            point: p0,
-            axis,
-            radius: r,
-            half_length: 0.05,
-        };
-        let (m1, m2) = (Vec3::new(-0.1, 0.0, 0.08), Vec3::new(0.1, 0.0, 0.09));
-        let w = wrap_segment(&short, &m1, &m2, &Vec3::y(), Some(sense));
-        assert_eq!(w.state, WrapState::Clear);
-    }
-
-    #[test]
-    fn cylinder_length_continuous_as_the_attachments_pass_each_other() {
-        // Decision D68: an attachment circling the axis close to the surface while the other
-        // stays put — the fixed winding of before sent the path the long way round (a full
-        // turn, 2π·r) as their angles crossed.
-        let (p0, axis, r) = (Vec3::zeros(), Vec3::z(), 0.014);
-        let obs = Obstacle::Cylinder {
-            point: p0,
-            axis,
-            radius: r,
-            half_length: 0.06,
-        };
-        let m2 = Vec3::new(0.016, 0.0, 0.03);
-        let mut prev: Option<f64> = None;
-        for k in 0..=3600 {
-            let t = std::f64::consts::TAU * k as f64 / 3600.0;
-            let m1 = Vec3::new(0.03 * t.cos(), 0.03 * t.sin(), -0.04);
-            let l =
-                wrap_segment(&obs, &m1, &m2, &Vec3::y(), Some(Winding::CounterClockwise)).length;
-            if let Some(p) = prev {
-                assert!(
-                    (l - p).abs() < 1e-3,
-                    "length jumps {} m at {t}",
-                    (l - p).abs()
-                );
-            }
-            prev = Some(l);
-        }
+        // The designated side is +y; fix the sense there with the line passing over +y.
+        let (m1, m2) = (Vec3::new(-0.1, 0.03, 0.0), Vec3::new(0.1, 0.03, 0.0));
+        let sense = winding_toward(&p0, &axis, r, &m1, &m2, &Vec3::y());
+        let clear = wrap_segment(&obs, &m1, &m2, &Vec3::y(), Some(sense));
+        assert_eq!(
+            clear.state,
+            WrapState::Clear,
+            "clear on the designated side"
+        );
+        // The same line moved to −y (clear of the cylinder, on the wrong side) goes round +y.
+        let (n1, n2) = (Vec3::new(-0.1, -0.03, 0.0), Vec3::new(0.1, -0.03, 0.0));
+        let w = wrap_segment(&obs, &n1, &n2, &Vec3::y(), Some(sense));
+        assert_eq!(w.state, WrapState::Wrapped);
+        assert!(
+            w.points.iter().all(|p| p.y > -1e-12),
+            "the arc passes over +y"
+        );
+        assert!(w.length > (n2 - n1).norm() + 0.01);
     }
 
     #[test]
