@@ -405,7 +405,7 @@ fn one_degree_steps(
 }
 
 #[test]
-#[ignore = "open (docs/model.md §4.5.4, D68): 65 steps over 5 mm/° — 35 on the cuff's shaft cylinders (up to 93 mm, the fixed winding's full turn) and 30 on the deltoid sphere (up to 16 mm)"]
+#[ignore = "open (docs/model.md §4.5.4, D68): 37 steps over 5 mm/° (65 before D68) — 7 on the shaft cylinders where the origin passes the cylinder's end (infraspinatus I/II, teres minor; up to 20 mm) and 30 on the deltoid sphere (up to 16 mm)"]
 fn wrapped_lengths_change_smoothly_in_one_degree_walks() {
     // docs/model.md §4.5.4, Decision D68: over ordinary postures (plane 0–110°, elevation
     // 10–130°, axial rotation −60…60°, elbow 30°) no wrapped element's length changes by more
@@ -462,6 +462,57 @@ fn wrapped_lengths_change_smoothly_in_one_degree_walks() {
         bad.len(),
         bad.join("\n")
     );
+}
+
+#[test]
+fn cylinder_paths_never_step_by_half_a_turn_in_one_degree_walks() {
+    // Decision D68: over the same 60 walks, no cylinder-wrapped element's length changes by
+    // half a turn of its cylinder (π·r, 44–47 mm for the shaft cylinders) in a 1° step. Before
+    // D68 the fixed winding's full turn stepped by up to 93 mm (subscapularis III).
+    let m = model(1.0);
+    let on_cylinder: Vec<usize> = m
+        .elements
+        .iter()
+        .enumerate()
+        .filter(|(_, e)| {
+            e.wrap
+                .is_some_and(|w| m.wraps[w.surface].kind == WrapKind::Cylinder)
+        })
+        .map(|(i, _)| i)
+        .collect();
+    assert!(on_cylinder.len() >= 10);
+    let p = |plane: f64, elev: f64, axial: f64| {
+        Posture::from_degrees(plane, elev, axial, 30.0, 0.0, 0.0).expect("range")
+    };
+    let mut bad = Vec::new();
+    let mut check = |steps: Vec<(usize, f64, f64)>, walk: String| {
+        for (i, x, d) in steps {
+            let half_turn =
+                std::f64::consts::PI * m.wraps[m.elements[i].wrap.expect("wraps").surface].radius;
+            if d >= half_turn {
+                bad.push(format!(
+                    "element {}: {:.1} mm at {x}° ({walk})",
+                    i + 1,
+                    d * 1e3
+                ));
+            }
+        }
+    };
+    for plane in [0.0, 30.0, 60.0, 90.0, 110.0] {
+        for elev in [10.0, 30.0, 50.0, 70.0, 90.0, 130.0] {
+            check(
+                one_degree_steps(&m, &|x| p(plane, elev, x), (-60.0, 60.0), &on_cylinder),
+                format!("rotation walk, plane {plane}°, elevation {elev}°"),
+            );
+        }
+        for axial in [-60.0, -45.0, -30.0, 0.0, 30.0, 60.0] {
+            check(
+                one_degree_steps(&m, &|x| p(plane, x, axial), (10.0, 130.0), &on_cylinder),
+                format!("elevation walk, plane {plane}°, rotation {axial}°"),
+            );
+        }
+    }
+    assert!(bad.is_empty(), "half-turn steps:\n{}", bad.join("\n"));
 }
 
 #[test]

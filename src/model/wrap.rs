@@ -1,6 +1,7 @@
 //! Muscle wrapping over spheres (humeral head) and cylinders (ribcage, elbow), by the quadrant
 //! rule (dissertation eqs 3.3–3.7, docs/model.md §4.5): a segment wraps on its designated side
-//! whenever its straight line meets the obstacle or passes it on the wrong side.
+//! whenever its straight line meets the obstacle or passes it on the wrong side — about a
+//! cylinder, unless its arc would pass the side opposite the designated one (Decision D68).
 //!
 //! In: the two free attachment points of a path segment, the obstacle in the lab frame, and the
 //! designated side (spheres) or winding sense (cylinders). Out: either "no wrap" or the tangent
@@ -172,7 +173,10 @@ fn rotation_taking(from: &Vec3, to: &Vec3) -> Rot {
 /// clear of the obstacle on the designated side; when it meets the obstacle or passes on the
 /// other side, it goes round the designated side. For a cylinder, `winding` fixes the sense round
 /// the axis (the element's sense, chosen once at the reference posture); without it the sense is
-/// the one whose arc faces `side` in this posture ([`winding_toward`]).
+/// the one whose arc faces `side` in this posture ([`winding_toward`]). A cylinder path whose
+/// arc between the tangent points would pass the azimuth opposite `side` stays straight
+/// (Decision D68): where the attachments' azimuths cross near the designated side, the fixed
+/// sense would otherwise send the path almost a full turn round.
 pub fn wrap_segment(
     obstacle: &Obstacle,
     m1: &Vec3,
@@ -402,6 +406,20 @@ fn facing(ways: &CylinderWays, frame: &(Vec3, Vec3, Vec3), side: &Vec3) -> Windi
     }
 }
 
+/// True if the arc from angle `start` through the signed `sweep` about the axis of `frame`
+/// passes the azimuth opposite `side` (the far side from the designated one); false where
+/// `side` is along the axis.
+fn crosses_far_side(frame: &(Vec3, Vec3, Vec3), side: &Vec3, start: f64, sweep: f64) -> bool {
+    use std::f64::consts::{PI, TAU};
+    let (_, u, v) = frame;
+    let (su, sv) = (side.dot(u), side.dot(v));
+    if su.hypot(sv) <= 1e-9 * side.norm() {
+        return false;
+    }
+    let far = sv.atan2(su) + PI;
+    (sweep.signum() * (far - start)).rem_euclid(TAU) < sweep.abs()
+}
+
 fn wrap_cylinder(
     p0: &Vec3,
     axis: &Vec3,
@@ -451,6 +469,12 @@ fn wrap_cylinder(
             Winding::Clockwise => sweep < 0.0,
         };
         if !touches {
+            return None;
+        }
+        // Never the long way round (Decision D68): a way whose arc would pass the azimuth
+        // opposite the designated side is not taken, and the straight line is kept (as
+        // OpenSim's WrapCylinder drops a way through the inactive half of its quadrant).
+        if crosses_far_side(&frame, side, start, sweep) {
             return None;
         }
         let l1 = (d1 * d1 - r * r).max(0.0).sqrt();
@@ -731,6 +755,48 @@ mod tests {
             "the arc passes over +y"
         );
         assert!(w.length > (n2 - n1).norm() + 0.01);
+    }
+
+    #[test]
+    fn cylinder_fixed_sense_never_goes_round_the_far_side() {
+        // Decision D68: an attachment far from the axis circles past the other's azimuth on the
+        // designated side (+y); with the fixed sense the path went from straight to almost a
+        // full turn (2π·r) as the azimuths crossed. Now the length is continuous and the far
+        // side (−y) is never wrapped.
+        let (p0, axis, r) = (Vec3::zeros(), Vec3::z(), 0.014);
+        let obs = Obstacle::Cylinder {
+            point: p0,
+            axis,
+            radius: r,
+            half_length: 0.06,
+        };
+        let m2 = Vec3::new(0.0, 0.017, 0.02);
+        let at = |deg: f64| {
+            let t = deg.to_radians();
+            Vec3::new(0.1 * t.cos(), 0.1 * t.sin(), -0.04)
+        };
+        let sense = winding_toward(&p0, &axis, r, &at(250.0), &m2, &Vec3::y());
+        let mut prev: Option<f64> = None;
+        let mut wrapped = 0;
+        for k in 0..=1200 {
+            let deg = 250.0 - 220.0 * k as f64 / 1200.0;
+            let m1 = at(deg);
+            let w = wrap_segment(&obs, &m1, &m2, &Vec3::y(), Some(sense));
+            assert!(
+                w.points.iter().all(|p| p.y > -0.5 * r),
+                "far side wrapped at {deg}°"
+            );
+            wrapped += usize::from(w.state == WrapState::Wrapped);
+            if let Some(p) = prev {
+                assert!(
+                    (w.length - p).abs() < 1e-3,
+                    "length jumps {} m at {deg}°",
+                    (w.length - p).abs()
+                );
+            }
+            prev = Some(w.length);
+        }
+        assert!(wrapped > 100 && wrapped < 1100, "{wrapped} of 1201 wrapped");
     }
 
     #[test]
