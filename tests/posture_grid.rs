@@ -76,10 +76,13 @@ fn unsolved(
 /// Not met yet (issue 36 item 2 open): after D66, 816 of the 20 800 holds are not solved (497
 /// for the 5th-percentile female, 319 for the mean male; 424 on the arm's torque about z, 249
 /// about y; most at full internal or external rotation, ±60°, and above 100° of elevation).
-/// Counted with subscapularis I on the shaft cylinder, an intermediate state of D66, and not
-/// counted again since it went back to the head sphere. Run with `--ignored` to list them.
+/// Counted with subscapularis I on the shaft cylinder, an intermediate state of D66. Counted
+/// again 2026-12-25 (dev build, 27 s): 1048 with subscapularis I back on the head sphere
+/// (before D68), 1335 after D68 (292 new, 5 fewer; the new ones at internal rotation −30/−60°,
+/// planes 90–150°, mostly at elevation 0–10°, where subscapularis II–III no longer go the long
+/// way round the shaft: docs/model.md D68). Run with `--ignored` to list them.
 #[test]
-#[ignore = "issue 36 item 2: ordinary static holds not solved yet (816 of 20 800 at the last count)"]
+#[ignore = "issue 36 item 2: ordinary static holds not solved yet (1335 of 20 800 at the last count, after D68)"]
 fn every_ordinary_posture_is_held() {
     let postures = grid();
     assert_eq!(postures.len(), 13 * 16 * 5 * 5);
