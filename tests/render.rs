@@ -72,6 +72,21 @@ fn golden_images() {
         },
     );
     snapshot::assert_snapshot("forward_reach_hold_wraps", &img);
+    // View ▸ Muscle labels with a muscle highlighted and its moment arm: the six most loaded
+    // muscles' labels, the highlighted one's and the moment arm's, placed without overlap and
+    // clear of the legend, in the app's font (issue 33 item 4).
+    let img = hold_image(
+        &mut gpu,
+        &p,
+        &e,
+        SceneOptions {
+            labels: true,
+            highlight: Some(20),
+            moment_arms: true,
+            ..view(View::Oblique)
+        },
+    );
+    snapshot::assert_snapshot("forward_reach_hold_labels", &img);
     // The procedural fallback bones.
     let img = hold_image_with(&mut gpu, &p, &e, view(View::Oblique), BoneStyle::Procedural);
     snapshot::assert_snapshot("forward_reach_hold_procedural", &img);
@@ -125,7 +140,13 @@ fn golden_envelope() {
 fn changing_one_muscle_colour_fails_the_comparison() {
     let mut gpu = offscreen();
     let (p, e) = scenes::reach("male-mean", 0.0, 35.0, 85.0, 25.0);
-    let base = hold_image(&mut gpu, &p, &e, view(View::Oblique));
+    // Framed on the whole picture (not beside the legend): the tolerance is checked on the
+    // model as large as the image allows, as before the legend's strip was kept free.
+    let oblique = SceneOptions {
+        fit_frame: shoulderlab::scene::FitFrame::FULL,
+        ..view(View::Oblique)
+    };
+    let base = hold_image(&mut gpu, &p, &e, oblique.clone());
     let mut caught = 0;
     let mut visible = 0;
     let mut counts = Vec::new();
@@ -136,7 +157,7 @@ fn changing_one_muscle_colour_fails_the_comparison() {
             &e,
             SceneOptions {
                 colour_overrides: vec![(n, [1.0, 0.0, 0.0, 1.0])],
-                ..view(View::Oblique)
+                ..oblique.clone()
             },
         );
         let diff = base

@@ -27,7 +27,7 @@ import { readFileSync, writeFileSync, mkdirSync, mkdtempSync, rmSync } from "nod
 import { tmpdir } from "node:os";
 import { join, dirname } from "node:path";
 import { fileURLToPath } from "node:url";
-import { gzipSync, inflateSync } from "node:zlib";
+import { inflateSync } from "node:zlib";
 import { spawnSync } from "node:child_process";
 
 const here = dirname(fileURLToPath(import.meta.url));
@@ -236,7 +236,7 @@ async function clickAt(page, x, y) {
 }
 // Open the File menu and wait until it is drawn.
 // View ▸ "Anatomical bones (DAS4 meshes)" in the open View menu.
-const VIEW_ANATOMICAL = [90, 182];
+const VIEW_ANATOMICAL = [120, 209];
 async function fileMenu(page) {
   await clickAt(page, 19, 12);
   await page.waitForTimeout(300);
@@ -329,25 +329,24 @@ const localOnly = (context, offsite) =>
   });
 
 // The module's size as served (web/build.sh prints it too, before and after wasm-opt): under
-// 7 MB and under 2.5 MB gzipped (issue 18's goals, checked). Gzipped as web/build.sh and the
-// docs/web.md measure it, with GNU gzip -9; node's zlib at level 9 (recorded too) gives some 15 kB
-// more for the same bytes.
+// 7 MB and under 2.5 MB gzipped (issue 18's goals, checked). Gzipped by web/gzip-size.sh, the one
+// measure web/build.sh and docs/web.md quote (gzip -9 -n: the same bytes, the same number).
 {
   const wasmUrl = new URL("pkg/shoulderlab_bg.wasm", base).href;
   try {
     const res = await fetch(wasmUrl);
     if (!res.ok) throw new Error(`HTTP ${res.status}`);
     const bytes = Buffer.from(await res.arrayBuffer());
-    const zlib9 = gzipSync(bytes, { level: 9 }).length;
-    const gz = spawnSync("gzip", ["-9", "-c"], { input: bytes, maxBuffer: 64 << 20 });
-    const gzip9 = gz.status === 0 ? gz.stdout.length : null;
-    results.module = { url: wasmUrl, bytes: bytes.length, gzip9_bytes: gzip9, zlib9_bytes: zlib9 };
-    console.log(`module: ${wasmUrl} is ${bytes.length} bytes, ${gzip9} bytes with gzip -9 (${zlib9} with node's zlib at level 9)`);
+    const gz = spawnSync("bash", [join(here, "gzip-size.sh")],
+      { input: bytes, maxBuffer: 1 << 20 });
+    const gzipped = gz.status === 0 ? Number(gz.stdout.toString().trim()) : null;
+    results.module = { url: wasmUrl, bytes: bytes.length, gzip_bytes: gzipped };
+    console.log(`module: ${wasmUrl} is ${bytes.length} bytes, ${gzipped} bytes gzipped (web/gzip-size.sh)`);
     check("the module is under 7 MB", bytes.length < 7_000_000, `${bytes.length} bytes`);
-    check("the module is under 2.5 MB gzipped (gzip -9)", gzip9 !== null && gzip9 < 2_500_000,
-      gzip9 === null
-        ? `gzip did not run (${gz.error ? gz.error.message : `exit ${gz.status}`}): apt-get install -y gzip`
-        : `${gzip9} bytes gzipped`);
+    check("the module is under 2.5 MB gzipped (web/gzip-size.sh)", gzipped !== null && gzipped < 2_500_000,
+      gzipped === null
+        ? `web/gzip-size.sh did not run (${gz.error ? gz.error.message : `exit ${gz.status}: ${gz.stderr}`})`
+        : `${gzipped} bytes gzipped`);
   } catch (e) {
     check("the module can be fetched", false, `${wasmUrl}: ${e.message}`);
   }
@@ -589,7 +588,7 @@ for (const mode of modes) {
     await fileMenu(page);
     const [png] = await Promise.all([
       page.waitForEvent("download", { timeout: 60_000 }),
-      clickAt(page, 94, 140), // Download PNG of the view
+      clickAt(page, 94, 163), // Download PNG of the view (below the scenario's download and the image size)
     ]);
     await png.saveAs(join(outDir, `${mode.name}-download.png`));
     const exported = decodePng(readFileSync(await png.path()));
@@ -599,19 +598,22 @@ for (const mode of modes) {
         exportedView.bone > 1000 && exportedView.viridis > 100,
       `${exported.width}×${exported.height}, ${exportedView.bone} bone px, ${exportedView.viridis} viridis px`);
 
-    // 7. View ▸ Anatomical bones off and on again (menu positions as for the File menu).
-    // (A click in the menu closes it: it is opened for each.)
-    const toggleAnatomical = async (shot) => {
-      await clickAt(page, 56, 12); // View
-      await page.waitForTimeout(300);
-      await frames(page, 3);
-      if (shot) await page.screenshot({ path: join(outDir, `${mode.name}-view-menu.png`) });
+    // 7. View ▸ Anatomical bones off and on again (menu positions as for the File menu). The
+    // View menu stays open while its checkboxes are used: it is opened once, the box clicked
+    // twice, and the menu closed with Escape.
+    await clickAt(page, 56, 12); // View
+    await page.waitForTimeout(300);
+    await frames(page, 3);
+    await page.screenshot({ path: join(outDir, `${mode.name}-view-menu.png`) });
+    const toggleAnatomical = async () => {
       await clickAt(page, VIEW_ANATOMICAL[0], VIEW_ANATOMICAL[1]);
       await frames(page, 3);
       return (await state(page)).bones;
     };
-    const off = await toggleAnatomical(true);
-    const on = await toggleAnatomical(false);
+    const off = await toggleAnatomical();
+    const on = await toggleAnatomical();
+    await page.keyboard.press("Escape");
+    await frames(page, 3);
     check(`${mode.name}: View ▸ Anatomical bones turns them off and on`, off === "procedural" && on === "anatomical",
       `off: ${off}, on: ${on}`);
 
@@ -844,7 +846,10 @@ if (!only || only.includes("touch")) {
     await page.waitForFunction(() => window.shoulderlab_state?.bones === "anatomical", null, { timeout: 30_000 });
     await frames(page, 3);
     const fitted = analyse(decodePng(await page.screenshot({ path: join(outDir, "touch-1024x768-fitted.png") })), vp);
-    check("touch: at 1024×768 the view shows the bones and muscles", fitted.bone > 300 && fitted.viridis > 50,
+    // (At 1024×768 the view is some 260 px wide beside the plots, and the camera, framed once,
+    // holds the arm's whole range (docs/model.md D73): the skeleton covers about a third of its
+    // width, some 200 ivory pixels.)
+    check("touch: at 1024×768 the view shows the bones and muscles", fitted.bone > 100 && fitted.viridis > 50,
       `${fitted.bone} bone px, ${fitted.viridis} viridis px`);
     const cdp = await context.newCDPSession(page);
     const cx = (vp[0] + vp[2]) / 2;

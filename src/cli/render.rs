@@ -16,7 +16,7 @@ use shoulderlab::envelope::Measure;
 use shoulderlab::model::asset::Bone;
 use shoulderlab::model::geometry::BonePoses;
 use shoulderlab::motion::reach::Phase;
-use shoulderlab::pipeline::{Evaluation, Pipeline};
+use shoulderlab::pipeline::{Evaluation, Pipeline, PopulationSpec};
 use shoulderlab::render::Offscreen;
 use shoulderlab::scene::envelope::{add_envelope, EnvelopeView};
 use shoulderlab::scene::{
@@ -358,7 +358,7 @@ pub fn render(a: &RenderArgs) -> Result<super::Status> {
     // is all evaluated, so that the picture is the same.
     let camera = drawn.trial_poses.as_ref().map(|poses| {
         let points = scene::trial_points_of_poses(model, &bones, poses, eval.target_point);
-        OrbitCamera::fit_points(view, &points, aspect)
+        OrbitCamera::fit_points_within(view, &points, aspect, scene::FitFrame::BESIDE_LEGEND)
     });
     let options = SceneOptions {
         camera,
@@ -388,7 +388,11 @@ pub fn render(a: &RenderArgs) -> Result<super::Status> {
             .get(drawn.frame)
             .is_some_and(|f| f.status.is_solved());
         if let Some((measure, grid)) = &envelope_view {
-            let env = super::envelope::compute(&scenario, grid)?;
+            let env = super::envelope::compute(
+                &scenario,
+                grid,
+                measure.needs_population().then(PopulationSpec::default),
+            )?;
             let view = EnvelopeView {
                 colormap,
                 level: a.envelope_level.map(|l| l / measure.display_factor()),
@@ -436,10 +440,11 @@ pub fn render(a: &RenderArgs) -> Result<super::Status> {
     // trial once, so it does not move between frames.
     let points = scene::trial_points(&src);
     let options = SceneOptions {
-        camera: Some(scene::OrbitCamera::fit_points(
+        camera: Some(scene::OrbitCamera::fit_points_within(
             view,
             &points,
             options.aspect,
+            options.fit_frame,
         )),
         ..options
     };

@@ -8,14 +8,14 @@
 //! fastest), each solved, not solved, or out of reach.
 //!
 //! Each point is the hold of a synthesized reach to that target: the posture is
-//! [`hold_posture_on_line`] (the same inverse kinematics, torso lean and d_max a trial's hold
+//! [`hold_posture_on_line`](crate::motion::reach::hold_posture_on_line) (the same inverse kinematics, torso lean and d_max a trial's hold
 //! gets, docs/model.md §2.3), solved as a static posture (one frame, static loads,
-//! [`MotionSource::Posture`], docs/model.md §3.4) through the same pipeline as
+//! [`MotionSource::Posture`](crate::pipeline::MotionSource::Posture), docs/model.md §3.4) through the same pipeline as
 //! `shoulderlab pose … --json`. So a point's values are those of solving that hold on its own.
 //!
 //! The measures ([`Measure`], Decision D55): predicted effort by eq 7 and by eq 8 with τn the
 //! hold's static resultant shoulder torque over τS, the largest nMFP, the GH contact force
-//! |G| and the margin to the stability limit ([`stability_margin`]). Effort needs only the
+//! |G| and the margin to the stability limit ([`stability_margin`](crate::equilibrium::stability_margin)). Effort needs only the
 //! torque and so is given for every reachable point; the other three only where the muscle
 //! forces were solved. Nothing that was not computed is a number: a missing value is `None`.
 //!
@@ -39,7 +39,7 @@ use std::sync::Arc;
 use crate::math::Vec3;
 use crate::model::geometry::Posture;
 use crate::motion::reach::Target;
-use crate::pipeline::{PipelineError, Trial};
+use crate::pipeline::{PercentCapable, PipelineError, Trial};
 
 /// One axis of the grid: `start`, `start + step`, … up to `stop` (inclusive).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -100,9 +100,9 @@ impl std::fmt::Display for GridAxis {
 /// The target grid of an envelope (docs/model.md §8.1).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct EnvelopeGrid {
-    /// Azimuth [deg] from the sagittal plane, positive to the right.
+    /// Azimuth \[deg\] from the sagittal plane, positive to the right.
     pub azimuth: GridAxis,
-    /// Elevation [deg] of the target line above the horizontal.
+    /// Elevation \[deg\] of the target line above the horizontal.
     pub elevation: GridAxis,
     /// Distance [% of maximum reach along the line].
     pub distance: GridAxis,
@@ -244,12 +244,12 @@ pub struct EnvelopePoint {
     pub status: PointStatus,
     /// Why it is not solved (the rows that cannot be met) or out of reach.
     pub reason: Option<String>,
-    /// The target point [m], lab frame (the grip at the hold); for a point out of reach, where
+    /// The target point \[m\], lab frame (the grip at the hold); for a point out of reach, where
     /// it would be (None where the line has no maximum reach).
     pub target_point: Option<Vec3>,
     /// The hold posture (None out of reach).
     pub posture: Option<Posture>,
-    /// Hand load [kg] (None out of reach).
+    /// Hand load \[kg\] (None out of reach).
     pub load_kg: Option<f64>,
     /// Static resultant shoulder torque at the hold [N·m].
     pub shoulder_torque_nm: Option<f64>,
@@ -257,14 +257,18 @@ pub struct EnvelopePoint {
     pub effort_eq7: Option<f64>,
     /// Effort by eq 8 [Borg CR-10, raw regression value].
     pub effort_eq8: Option<f64>,
-    /// Largest nMFP over the elements [1].
+    /// Largest nMFP over the elements \[1\].
     pub max_nmfp: Option<f64>,
     /// Appendix F number (1-based) of the element with the largest nMFP.
     pub max_nmfp_element: Option<usize>,
-    /// |G|, the GH contact force [N].
+    /// |G|, the GH contact force \[N\].
     pub gh_contact_n: Option<f64>,
-    /// Margin to the stability limit [1] ([`stability_margin`]).
+    /// Margin to the stability limit \[1\] ([`stability_margin`](crate::equilibrium::stability_margin)).
     pub stability_margin: Option<f64>,
+    /// Percent capable of the hold posture (docs/model.md §8.2: the share of a sampled
+    /// population of each sex that can hold it with this load and hand force); None out of
+    /// reach, or when the envelope was computed without it ([`EnvelopeCache::set_capable`]).
+    pub capable: Option<PercentCapable>,
 }
 
 impl EnvelopePoint {
@@ -283,6 +287,7 @@ impl EnvelopePoint {
             max_nmfp_element: None,
             gh_contact_n: None,
             stability_margin: None,
+            capable: None,
         }
     }
 
@@ -294,6 +299,7 @@ impl EnvelopePoint {
             Measure::MaxNmfp => self.max_nmfp,
             Measure::GhContact => self.gh_contact_n,
             Measure::StabilityMargin => self.stability_margin,
+            Measure::Capable => self.capable.and_then(|c| c.lower_percent()),
         }
     }
 }
@@ -313,16 +319,19 @@ pub enum Measure {
     GhContact,
     /// The margin to the stability limit (1 = pure compression, 0 = on the limit).
     StabilityMargin,
+    /// Percent capable (docs/model.md §8.2), of the sex with the lower share (%).
+    Capable,
 }
 
 impl Measure {
     /// Every measure, in menu order.
-    pub const ALL: [Measure; 5] = [
+    pub const ALL: [Measure; 6] = [
         Measure::EffortEq7,
         Measure::EffortEq8,
         Measure::MaxNmfp,
         Measure::GhContact,
         Measure::StabilityMargin,
+        Measure::Capable,
     ];
 
     /// The name on the command line and in links.
@@ -333,6 +342,7 @@ impl Measure {
             Measure::MaxNmfp => "max-nmfp",
             Measure::GhContact => "gh-contact",
             Measure::StabilityMargin => "stability-margin",
+            Measure::Capable => "capable",
         }
     }
 
@@ -344,6 +354,7 @@ impl Measure {
             Measure::MaxNmfp => "largest muscle force, % of capacity",
             Measure::GhContact => "GH contact force [N]",
             Measure::StabilityMargin => "margin to the stability limit [1]",
+            Measure::Capable => "percent capable, the lower of women and men [%]",
         }
     }
 
@@ -356,9 +367,15 @@ impl Measure {
         }
     }
 
-    /// Whether a larger value is worse (all but the stability margin).
+    /// Whether a larger value is worse (all but the stability margin and percent capable).
     pub fn larger_is_worse(self) -> bool {
-        !matches!(self, Measure::StabilityMargin)
+        !matches!(self, Measure::StabilityMargin | Measure::Capable)
+    }
+
+    /// Whether the envelope computes this measure only when asked (percent capable: a
+    /// population's holds at every point, [`EnvelopeCache::set_capable`]).
+    pub fn needs_population(self) -> bool {
+        self == Measure::Capable
     }
 
     /// From [`Measure::name`].
@@ -384,7 +401,7 @@ pub struct Envelope {
     pub subject: String,
     /// Stability multiplier ϑ.
     pub theta: f64,
-    /// External hand force [N], lab frame.
+    /// External hand force \[N\], lab frame.
     pub hand_force: [f64; 3],
 }
 
@@ -406,7 +423,7 @@ impl Envelope {
         Some(it.fold((first, first), |(lo, hi), v| (lo.min(v), hi.max(v))))
     }
 
-    /// Each point's position [m], lab frame, for drawing and the iso-surface: the target point,
+    /// Each point's position \[m\], lab frame, for drawing and the iso-surface: the target point,
     /// or for a line without a maximum reach the direction at the grid's median d_max.
     pub fn positions(&self) -> Vec<Vec3> {
         let mut reach: Vec<f64> = self

@@ -16,7 +16,7 @@ use serde::Serialize;
 
 use crate::equilibrium::{Axis, Joint, StContact, Unknown};
 use crate::model::asset::{ELEMENT_NAMES, N_ELEMENTS};
-use crate::pipeline::{Evaluation, Trial};
+use crate::pipeline::{Evaluation, PercentCapable, Trial};
 use crate::scenario::{explain_unsolved_in, Surface};
 
 /// One element's solved force.
@@ -26,9 +26,9 @@ pub struct ElementForce {
     pub number: usize,
     /// Name.
     pub name: &'static str,
-    /// Upper bound F_max [N] (0 for a disabled element).
+    /// Upper bound F_max \[N\] (0 for a disabled element).
     pub fmax_n: f64,
-    /// Force along the path [N] (null when not solved).
+    /// Force along the path \[N\] (null when not solved).
     pub force_n: Option<f64>,
     /// nMFP, the force as a fraction of F_max (null when not solved).
     pub nmfp: Option<f64>,
@@ -37,20 +37,20 @@ pub struct ElementForce {
 /// The joint reaction unknowns of the equilibrium system (docs/model.md §5.1), solved.
 #[derive(Clone, Debug, Serialize)]
 pub struct ContactForces {
-    /// GH contact G, the scapula's force on the humerus, lab x, y, z [N].
+    /// GH contact G, the scapula's force on the humerus, lab x, y, z \[N\].
     pub gh_n: Option<[f64; 3]>,
-    /// |G| [N].
+    /// |G| \[N\].
     pub gh_resultant_n: Option<f64>,
-    /// The humeral head's force on the glenoid (−G) in glenoid coordinates [N]: compression
+    /// The humeral head's force on the glenoid (−G) in glenoid coordinates \[N\]: compression
     /// along n_g, superior shear, anterior shear.
     pub gh_on_glenoid_n: Option<[f64; 3]>,
-    /// AC contact A, the clavicle's force on the scapula, lab [N].
+    /// AC contact A, the clavicle's force on the scapula, lab \[N\].
     pub ac_n: Option<[f64; 3]>,
-    /// SC contact S, the thorax's force on the clavicle, lab [N].
+    /// SC contact S, the thorax's force on the clavicle, lab \[N\].
     pub sc_n: Option<[f64; 3]>,
-    /// Superior scapulothoracic contact, along the outward ribcage normal [N] (≥ 0).
+    /// Superior scapulothoracic contact, along the outward ribcage normal \[N\] (≥ 0).
     pub scapulothoracic_superior_n: Option<f64>,
-    /// Inferior scapulothoracic contact [N] (≥ 0).
+    /// Inferior scapulothoracic contact \[N\] (≥ 0).
     pub scapulothoracic_inferior_n: Option<f64>,
 }
 
@@ -76,14 +76,14 @@ pub struct StaticHoldReport {
     pub relative_residual: Option<f64>,
     /// Why it was not solved (null when solved).
     pub unsolved: Option<UnsolvedPosture>,
-    /// Hand load [kg].
+    /// Hand load \[kg\].
     pub load_kg: f64,
-    /// External force on the hand at the grip [N], lab frame (docs/model.md §3.4).
+    /// External force on the hand at the grip \[N\], lab frame (docs/model.md §3.4).
     pub hand_force_n: [f64; 3],
     /// Stability multiplier ϑ.
     pub stability_multiplier: f64,
     /// The static shoulder load the muscles and contacts balance (docs/model.md §3.4, §5.2):
-    /// force of the proximal side on the arm at GH, lab [N].
+    /// force of the proximal side on the arm at GH, lab \[N\].
     pub shoulder_force_n: [f64; 3],
     /// Its moment about GH, lab [N·m].
     pub shoulder_moment_nm: [f64; 3],
@@ -95,6 +95,10 @@ pub struct StaticHoldReport {
     pub elements: Vec<ElementForce>,
     /// The joint contact forces.
     pub contacts: ContactForces,
+    /// Percent capable (docs/model.md §8.2): per sex the subjects sampled, how many can hold
+    /// the posture with this load and hand force, the percentage; null when not computed
+    /// ([`StaticHoldReport::with_capable`]).
+    pub capable: Option<PercentCapable>,
 }
 
 impl StaticHoldReport {
@@ -167,7 +171,13 @@ impl StaticHoldReport {
                 scapulothoracic_superior_n: x(Unknown::Scapulothoracic(StContact::Superior)),
                 scapulothoracic_inferior_n: x(Unknown::Scapulothoracic(StContact::Inferior)),
             },
+            capable: None,
         })
+    }
+
+    /// The report with the posture's percent capable.
+    pub fn with_capable(self, capable: Option<PercentCapable>) -> Self {
+        Self { capable, ..self }
     }
 
     /// A plain-text summary for people: the loads, the contact forces and the working
@@ -189,6 +199,9 @@ impl StaticHoldReport {
             "  shoulder moment ({:+.3}, {:+.3}, {:+.3}) N·m, |M| {:.3} N·m; elbow flexion torque {:.3} N·m",
             m[0], m[1], m[2], self.shoulder_torque_nm, self.elbow_flexion_torque_nm
         );
+        if let Some(c) = &self.capable {
+            let _ = writeln!(s, "  {}", capable_text(c));
+        }
         if let Some(u) = &self.unsolved {
             let _ = writeln!(s, "  not solved ({}): {}", self.solver_status, u.message);
             return s;
@@ -242,4 +255,27 @@ impl StaticHoldReport {
         }
         s
     }
+}
+
+/// One line for people: "percent capable: women 93 % (186 of 200), men 99 % (…)", with the
+/// subjects left out (outside the body-segment regressions) where there are any.
+pub fn capable_text(c: &PercentCapable) -> String {
+    let share = |name: &str, s: crate::pipeline::CapableShare| {
+        let pct = s
+            .percent()
+            .map_or_else(|| "—".to_string(), |p| format!("{p:.0} %"));
+        let left = if s.excluded > 0 {
+            format!(", {} left out", s.excluded)
+        } else {
+            String::new()
+        };
+        format!("{name} {pct} ({} of {}{left})", s.capable, s.subjects)
+    };
+    format!(
+        "percent capable (can hold it; {} sampled per sex, seed {}): {}, {}",
+        c.population.n,
+        c.population.seed,
+        share("women", c.female),
+        share("men", c.male)
+    )
 }

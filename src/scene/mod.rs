@@ -1,9 +1,9 @@
-//! What to draw: an [`Evaluation`] at one instant → a [`Scene`], a flat list of items (a mesh or
+//! What to draw: an [`Evaluation`](crate::pipeline::Evaluation) at one instant → a [`Scene`], a flat list of items (a mesh or
 //! a polyline, a pose, a colour, an id, flags) with a camera, labels and a legend — MuJoCo's
 //! `mjvScene`, OpenSim Creator's decorations. CPU only: no GPU or UI types here; the renderer
 //! knows nothing of muscles, only of items.
 //!
-//! In: the scaled [`Model`], the trial's [`Evaluation`], the stability multiplier ϑ used, a
+//! In: the scaled [`Model`](crate::model::geometry::Model), the trial's [`Evaluation`](crate::pipeline::Evaluation), the stability multiplier ϑ used, a
 //! frame (or a time) and [`SceneOptions`]. Out: [`Scene`].
 //!
 //! - Bones: the anatomical meshes derived from the DAS4 meshes ([`anatomy`]; skull and jaw
@@ -39,16 +39,17 @@ mod trial;
 mod types;
 
 pub use anatomy::BoneStyle;
-pub use camera::{OrbitCamera, View};
+pub use camera::{FitFrame, OrbitCamera, View};
 pub use colormap::{Colormap, ColourRange, ColourSource, Rgba};
 pub use mesh::Mesh;
 pub use trial::{
-    default_range, frame_at_time, muscle_value, trial_bounds, trial_points, trial_points_of_poses,
+    default_range, frame_at_time, framing_points, muscle_value, trial_bounds, trial_points,
+    trial_points_of_poses,
 };
 
 pub use types::{
-    BoneMeshes, Flags, Item, ItemId, ItemKind, Label, Legend, Scene, SceneError, SceneOptions,
-    SceneSource, Shape, BONE, HIGHLIGHT, UNSOLVED,
+    BoneMeshes, Flags, Item, ItemId, ItemKind, Label, LabelKind, Legend, Scene, SceneError,
+    SceneOptions, SceneSource, Shape, BONE, DEFAULT_LABEL_COUNT, HIGHLIGHT, UNSOLVED,
 };
 
 use items::ItemList;
@@ -117,7 +118,12 @@ pub fn build(src: &SceneSource, f: usize, options: &SceneOptions) -> Result<Scen
     out.finish();
 
     let camera = options.camera.unwrap_or_else(|| {
-        OrbitCamera::fit_points(options.view, &trial_points(src), options.aspect)
+        OrbitCamera::fit_points_within(
+            options.view,
+            &trial_points(src),
+            options.aspect,
+            options.fit_frame,
+        )
     });
     Ok(Scene {
         items: out.items,
