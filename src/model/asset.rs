@@ -189,7 +189,7 @@ pub struct WrapDef {
     pub axis: Option<[f64; 3]>,
     /// Radius \[m\].
     pub radius: f64,
-    /// Length along the axis [m] (cylinder only, centred on `centre`); absent: infinite.
+    /// Length along the axis \[m\] (cylinder only, centred on `centre`); absent: infinite.
     #[serde(default)]
     pub length: Option<f64>,
     /// Where the surface comes from.

@@ -1,6 +1,7 @@
 //! Muscle wrapping over spheres (humeral head) and cylinders (ribcage, elbow), by the quadrant
 //! rule (dissertation eqs 3.3–3.7, docs/model.md §4.5): a segment wraps on its designated side
-//! whenever its straight line meets the obstacle or passes it on the wrong side.
+//! whenever its straight line meets the obstacle or passes it on the wrong side — about a
+//! cylinder, unless its arc would pass the side opposite the designated one (Decision D68).
 //!
 //! In: the two free attachment points of a path segment, the obstacle in the lab frame, and the
 //! designated side (spheres) or winding sense (cylinders). Out: either "no wrap" or the tangent
@@ -25,14 +26,16 @@ pub enum Obstacle {
         /// Radius \[m\].
         radius: f64,
     },
-    /// An infinite circular cylinder.
+    /// A circular cylinder, finite or infinite.
     Cylinder {
-        /// A point on the axis \[m\].
+        /// A point on the axis, the middle of its length \[m\].
         point: Vec3,
         /// Unit axis.
         axis: Vec3,
         /// Radius \[m\].
         radius: f64,
+        /// Half its length along the axis \[m\], `f64::INFINITY` for an infinite one.
+        half_length: f64,
     },
 }
 
@@ -114,19 +117,34 @@ pub fn segment_hits(obstacle: &Obstacle, m1: &Vec3, m2: &Vec3) -> bool {
             point,
             axis,
             radius,
-        } => {
-            // parry's cylinder is along its local +y: rotate the axis onto y.
-            let to_local = rotation_taking(&axis, &Vec3::y());
-            let a = to_local * (m1 - point);
-            let b = to_local * (m2 - point);
-            // A finite cylinder longer than any muscle segment stands in for the infinite one.
-            let half = 10.0 + a.y.abs().max(b.y.abs());
-            let ray = Ray::new(pv(&a), pv(&(b - a)));
-            Cylinder::new(half, radius)
-                .cast_local_ray(&ray, 1.0, true)
-                .is_some()
-        }
+            half_length,
+        } => cylinder_hits(&point, &axis, radius, half_length, m1, m2),
     }
+}
+
+/// True if the straight segment m1–m2 passes through the solid cylinder (parry ray cast).
+fn cylinder_hits(
+    point: &Vec3,
+    axis: &Vec3,
+    radius: f64,
+    half_length: f64,
+    m1: &Vec3,
+    m2: &Vec3,
+) -> bool {
+    // parry's cylinder is along its local +y: rotate the axis onto y.
+    let to_local = rotation_taking(axis, &Vec3::y());
+    let a = to_local * (m1 - point);
+    let b = to_local * (m2 - point);
+    // An infinite cylinder: a finite one longer than the segment stands in for it.
+    let half = if half_length.is_finite() {
+        half_length
+    } else {
+        10.0 + a.y.abs().max(b.y.abs())
+    };
+    let ray = Ray::new(pv(&a), pv(&(b - a)));
+    Cylinder::new(half, radius)
+        .cast_local_ray(&ray, 1.0, true)
+        .is_some()
 }
 
 /// The rotation that takes unit vector `from` onto unit vector `to`.
@@ -155,7 +173,10 @@ fn rotation_taking(from: &Vec3, to: &Vec3) -> Rot {
 /// clear of the obstacle on the designated side; when it meets the obstacle or passes on the
 /// other side, it goes round the designated side. For a cylinder, `winding` fixes the sense round
 /// the axis (the element's sense, chosen once at the reference posture); without it the sense is
-/// the one whose arc faces `side` in this posture ([`winding_toward`]).
+/// the one whose arc faces `side` in this posture ([`winding_toward`]). A cylinder path whose
+/// arc between the tangent points would pass the azimuth opposite `side` stays straight
+/// (Decision D68): where the attachments' azimuths cross near the designated side, the fixed
+/// sense would otherwise send the path almost a full turn round.
 pub fn wrap_segment(
     obstacle: &Obstacle,
     m1: &Vec3,
@@ -175,9 +196,10 @@ pub fn wrap_segment(
             point,
             axis,
             radius,
+            half_length,
         } => {
             let d = p - point;
-            (d - axis * d.dot(&axis)).norm() <= radius
+            (d - axis * d.dot(&axis)).norm() <= radius && d.dot(&axis).abs() <= half_length
         }
     };
     if inside(m1) || inside(m2) {
@@ -194,7 +216,9 @@ pub fn wrap_segment(
             point,
             axis,
             radius,
-        } => wrap_cylinder(&point, &axis, radius, m1, m2, winding, side).unwrap_or(straight),
+            half_length,
+        } => wrap_cylinder(&point, &axis, (radius, half_length), m1, m2, winding, side)
+            .unwrap_or(straight),
     }
 }
 
@@ -382,10 +406,24 @@ fn facing(ways: &CylinderWays, frame: &(Vec3, Vec3, Vec3), side: &Vec3) -> Windi
     }
 }
 
+/// True if the arc from angle `start` through the signed `sweep` about the axis of `frame`
+/// passes the azimuth opposite `side` (the far side from the designated one); false where
+/// `side` is along the axis.
+fn crosses_far_side(frame: &(Vec3, Vec3, Vec3), side: &Vec3, start: f64, sweep: f64) -> bool {
+    use std::f64::consts::{PI, TAU};
+    let (_, u, v) = frame;
+    let (su, sv) = (side.dot(u), side.dot(v));
+    if su.hypot(sv) <= 1e-9 * side.norm() {
+        return false;
+    }
+    let far = sv.atan2(su) + PI;
+    (sweep.signum() * (far - start)).rem_euclid(TAU) < sweep.abs()
+}
+
 fn wrap_cylinder(
     p0: &Vec3,
     axis: &Vec3,
-    r: f64,
+    (r, half): (f64, f64),
     m1: &Vec3,
     m2: &Vec3,
     winding: Option<Winding>,
@@ -399,42 +437,250 @@ fn wrap_cylinder(
     let winding = winding.unwrap_or_else(|| facing(&ways, &frame, side));
     let (ax, u, v) = frame;
     let dir2 = |t: f64| u * t.cos() + v * t.sin();
+    let [d1, d2] = ways.d;
+    let [h1, h2] = ways.h;
+    let sense = match winding {
+        Winding::CounterClockwise => 1.0,
+        Winding::Clockwise => -1.0,
+    };
+    // A finite cylinder (docs/model.md §4.5.4, Decision D66): an attachment beyond one end may
+    // lie over the axis (no tangent from it), or its tangent point may fall beyond the end;
+    // the path then comes over that end's rim ([`rim_path`]), or, where the straight line
+    // passes clear of the solid beyond the end, is straight.
+    let beyond = |d: f64, h: f64| h.abs() > half && d <= r;
     let (start, sweep) = match winding {
         Winding::CounterClockwise => ways.ccw,
         Winding::Clockwise => ways.cw,
     };
-    // The way in the given sense touches the cylinder unless the projected chord passes clear
-    // of it on that side (then its sweep has the wrong sign: the straight line is kept). When
-    // the chord passes on the other side or through the circle, the path goes round in the
-    // given sense (the quadrant rule).
-    let touches = match winding {
-        Winding::CounterClockwise => sweep > 0.0,
-        Winding::Clockwise => sweep < 0.0,
+    let (rim1, rim2, hc1, hc2) = if beyond(d1, h1) || beyond(d2, h2) {
+        (
+            beyond(d1, h1),
+            beyond(d2, h2),
+            half.copysign(h1),
+            half.copysign(h2),
+        )
+    } else {
+        // The way in the given sense touches the cylinder unless the projected chord passes
+        // clear of it on that side (then its sweep has the wrong sign: the straight line is
+        // kept). When the chord passes on the other side or through the circle, the path goes
+        // round in the given sense (the quadrant rule).
+        let touches = match winding {
+            Winding::CounterClockwise => sweep > 0.0,
+            Winding::Clockwise => sweep < 0.0,
+        };
+        if !touches {
+            return None;
+        }
+        // Never the long way round (Decision D68): a way whose arc would pass the azimuth
+        // opposite the designated side is not taken, and the straight line is kept (as
+        // OpenSim's WrapCylinder drops a way through the inactive half of its quadrant).
+        if crosses_far_side(&frame, side, start, sweep) {
+            return None;
+        }
+        let l1 = (d1 * d1 - r * r).max(0.0).sqrt();
+        let l2 = (d2 * d2 - r * r).max(0.0).sqrt();
+        let arc = r * sweep.abs();
+        let l2d = l1 + arc + l2;
+        let dh = h2 - h1;
+        let ht1 = h1 + dh * l1 / l2d;
+        let ht2 = h1 + dh * (l1 + arc) / l2d;
+        if ht1.abs() <= half && ht2.abs() <= half {
+            let length = (l2d * l2d + dh * dh).sqrt();
+            // An attachment beyond an end: the path over that end's rim may be shorter.
+            if h1.abs() > half || h2.abs() > half {
+                let rim = if h1.abs() > half {
+                    rim_path(p0, &frame, r, half.copysign(h1), m1, m2, sense)
+                } else {
+                    rim_path(p0, &frame, r, half.copysign(h2), m2, m1, -sense).map(|(mut p, l)| {
+                        p.reverse();
+                        (p, l)
+                    })
+                };
+                if let Some((points, rl)) = rim.filter(|(_, rl)| *rl < length) {
+                    return Some(Wrap {
+                        state: WrapState::Wrapped,
+                        points,
+                        length: rl,
+                        split: None,
+                    });
+                }
+            }
+            let mut points = Vec::with_capacity(ARC_SEGMENTS + 1);
+            for i in 0..=ARC_SEGMENTS {
+                let f = i as f64 / ARC_SEGMENTS as f64;
+                let t = start + sweep * f;
+                let h = h1 + dh * (l1 + arc * f) / l2d;
+                points.push(p0 + dir2(t) * r + ax * h);
+            }
+            return Some(Wrap {
+                state: WrapState::Wrapped,
+                points,
+                length,
+                split: None,
+            });
+        }
+        // A tangent point beyond an end: the path comes over the rim of the end that the
+        // attachment lies beyond (the other attachment's tangent point may be beyond it too).
+        (
+            h1.abs() > half && ht1.abs() > half,
+            h2.abs() > half && ht2.abs() > half,
+            half.copysign(h1),
+            half.copysign(h2),
+        )
     };
-    if !touches {
+    // Both ends beyond the cylinder's length: no wrap (as OpenSim's WrapCylinder).
+    if rim1 == rim2 || !cylinder_hits(p0, &ax, r, half, m1, m2) {
         return None;
     }
-    let [d1, d2] = ways.d;
-    let [h1, h2] = ways.h;
-    let l1 = (d1 * d1 - r * r).max(0.0).sqrt();
-    let l2 = (d2 * d2 - r * r).max(0.0).sqrt();
-    let arc = r * sweep.abs();
-    let l2d = l1 + arc + l2;
-    let dh = h2 - h1;
-    let mut points = Vec::with_capacity(ARC_SEGMENTS + 1);
-    for i in 0..=ARC_SEGMENTS {
-        let f = i as f64 / ARC_SEGMENTS as f64;
-        let t = start + sweep * f;
-        let h = h1 + dh * (l1 + arc * f) / l2d;
-        points.push(p0 + dir2(t) * r + ax * h);
-    }
-    let length = (l2d * l2d + dh * dh).sqrt();
+    let (points, length) = if rim1 {
+        rim_path(p0, &frame, r, hc1, m1, m2, sense)?
+    } else {
+        let (mut points, length) = rim_path(p0, &frame, r, hc2, m2, m1, -sense)?;
+        points.reverse();
+        (points, length)
+    };
     Some(Wrap {
         state: WrapState::Wrapped,
         points,
         length,
         split: None,
     })
+}
+
+/// The shortest path from `m1`, beyond the end of a finite cylinder at axial height `hc`, to
+/// `m2` round the cylinder in `sense` (+1 counter-clockwise about the axis, −1 clockwise):
+/// straight from `m1` to a point on the end's rim, then a helix on the side surface to the
+/// tangent point towards `m2` (or straight on from the rim where `m2` is in view of it). The
+/// rim point minimises the length (the minimum that continues the tangent path); where the rim point
+/// is the helix's own tangent point the path is the tangent path, so the length is continuous
+/// as the tangent point passes the end. Returns the points from the rim point to the last
+/// point on the surface, and the length.
+fn rim_path(
+    p0: &Vec3,
+    frame: &(Vec3, Vec3, Vec3),
+    r: f64,
+    hc: f64,
+    m1: &Vec3,
+    m2: &Vec3,
+    sense: f64,
+) -> Option<(Vec<Vec3>, f64)> {
+    use std::f64::consts::TAU;
+    let (ax, u, v) = frame;
+    let dir2 = |t: f64| u * t.cos() + v * t.sin();
+    let q = m2 - p0;
+    let (x2, y2, h2) = (q.dot(u), q.dot(v), q.dot(ax));
+    let d2 = x2.hypot(y2);
+    if d2 <= r {
+        return None;
+    }
+    let g2 = (r / d2).acos();
+    let t2 = y2.atan2(x2) - sense * g2;
+    let l2 = (d2 * d2 - r * r).sqrt();
+    let rim = |a: f64| p0 + dir2(a) * r + ax * hc;
+    // The sweep from the rim point at angle a to the tangent point, in `sense`; negative where
+    // m2 is in view of the rim point (the arc of width 2·g2 past the tangent point).
+    let delta = |a: f64| {
+        let d = (sense * (t2 - a)).rem_euclid(TAU);
+        if d > TAU - 2.0 * g2 {
+            d - TAU
+        } else {
+            d
+        }
+    };
+    let f = |a: f64| {
+        let p = rim(a);
+        let dl = delta(a);
+        let rest = if dl >= 0.0 {
+            (r * dl + l2).hypot(h2 - hc)
+        } else {
+            (m2 - p).norm()
+        };
+        (m1 - p).norm() + rest
+    };
+    // The length's derivative with respect to the rim angle.
+    let df = |a: f64| {
+        let p = rim(a);
+        let t = (v * a.cos() - u * a.sin()) * r;
+        let dl = delta(a);
+        let rest = if dl >= 0.0 {
+            let s = r * dl + l2;
+            -sense * r * s / s.hypot(h2 - hc)
+        } else {
+            -(m2 - p).dot(&t) / (m2 - p).norm()
+        };
+        -(m1 - p).dot(&t) / (m1 - p).norm() + rest
+    };
+    // The rim point continues the tangent path: start from the angle at which the path from
+    // m1 would meet the side (its tangent point, or, over the axis, m1's own angle) and
+    // descend to the nearest minimum of the length, in the sweep Δ from the rim point to the
+    // tangent point towards m2 (continuous over −2·g2 < Δ < 2π − 2·g2). The other minima
+    // (sliding off the end the other way round) would make the length jump.
+    let q1 = m1 - p0;
+    let (x1, y1) = (q1.dot(u), q1.dot(v));
+    let d1 = x1.hypot(y1);
+    let g1 = if d1 > r { (r / d1).acos() } else { 0.0 };
+    let a1 = y1.atan2(x1) + sense * g1;
+    let at = |dl: f64| t2 - sense * dl;
+    let (lo_end, hi_end) = (-2.0 * g2 + 1e-12, TAU - 2.0 * g2 - 1e-12);
+    let dg = |dl: f64| -sense * df(at(dl));
+    let descend = |start: f64| -> f64 {
+        let mut x = start.clamp(lo_end, hi_end);
+        let step = 0.01;
+        let (mut lo, mut hi) = if dg(x) > 0.0 {
+            // Downhill towards smaller Δ.
+            let mut y = x;
+            while y > lo_end && dg(y) > 0.0 {
+                x = y;
+                y = (y - step).max(lo_end);
+                if y == lo_end {
+                    break;
+                }
+            }
+            (y, x)
+        } else {
+            let mut y = x;
+            while y < hi_end && dg(y) <= 0.0 {
+                x = y;
+                y = (y + step).min(hi_end);
+                if y == hi_end {
+                    break;
+                }
+            }
+            (x, y)
+        };
+        for _ in 0..100 {
+            let mid = 0.5 * (lo + hi);
+            if dg(mid) > 0.0 {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        at(0.5 * (lo + hi))
+    };
+    // The shortest of the minima: the one continuing the tangent path, and the one nearest the
+    // shortest of a sampled round of the rim (the string slides off over the end where that is
+    // shorter: the length stays continuous).
+    const SAMPLES: usize = 96;
+    let sampled = (0..SAMPLES)
+        .map(|k| lo_end + (hi_end - lo_end) * (k as f64 + 0.5) / SAMPLES as f64)
+        .min_by(|x, y| f(at(*x)).total_cmp(&f(at(*y))))
+        .unwrap_or(0.0);
+    let (c1, c2) = (descend(delta(a1)), descend(sampled));
+    let a = if f(c1) <= f(c2) { c1 } else { c2 };
+    let length = f(a);
+    let dl = delta(a);
+    let mut points = vec![rim(a)];
+    if dl > 0.0 {
+        let total = r * dl + l2;
+        for i in 1..=ARC_SEGMENTS {
+            let fr = i as f64 / ARC_SEGMENTS as f64;
+            let t = a + sense * dl * fr;
+            let h = hc + (h2 - hc) * (r * dl * fr) / total;
+            points.push(p0 + dir2(t) * r + ax * h);
+        }
+    }
+    Some((points, length))
 }
 
 #[cfg(test)]
@@ -466,6 +712,7 @@ mod tests {
             point: Vec3::zeros(),
             axis: Vec3::z(),
             radius: 0.1,
+            half_length: f64::INFINITY,
         };
         let m1 = Vec3::new(-0.2, 0.05, -0.1);
         let m2 = Vec3::new(0.2, 0.05, 0.1);
@@ -488,6 +735,7 @@ mod tests {
             point: p0,
             axis,
             radius: r,
+            half_length: f64::INFINITY,
         };
         // The designated side is +y; fix the sense there with the line passing over +y.
         let (m1, m2) = (Vec3::new(-0.1, 0.03, 0.0), Vec3::new(0.1, 0.03, 0.0));
@@ -510,12 +758,55 @@ mod tests {
     }
 
     #[test]
+    fn cylinder_fixed_sense_never_goes_round_the_far_side() {
+        // Decision D68: an attachment far from the axis circles past the other's azimuth on the
+        // designated side (+y); with the fixed sense the path went from straight to almost a
+        // full turn (2π·r) as the azimuths crossed. Now the length is continuous and the far
+        // side (−y) is never wrapped.
+        let (p0, axis, r) = (Vec3::zeros(), Vec3::z(), 0.014);
+        let obs = Obstacle::Cylinder {
+            point: p0,
+            axis,
+            radius: r,
+            half_length: 0.06,
+        };
+        let m2 = Vec3::new(0.0, 0.017, 0.02);
+        let at = |deg: f64| {
+            let t = deg.to_radians();
+            Vec3::new(0.1 * t.cos(), 0.1 * t.sin(), -0.04)
+        };
+        let sense = winding_toward(&p0, &axis, r, &at(250.0), &m2, &Vec3::y());
+        let mut prev: Option<f64> = None;
+        let mut wrapped = 0;
+        for k in 0..=1200 {
+            let deg = 250.0 - 220.0 * k as f64 / 1200.0;
+            let m1 = at(deg);
+            let w = wrap_segment(&obs, &m1, &m2, &Vec3::y(), Some(sense));
+            assert!(
+                w.points.iter().all(|p| p.y > -0.5 * r),
+                "far side wrapped at {deg}°"
+            );
+            wrapped += usize::from(w.state == WrapState::Wrapped);
+            if let Some(p) = prev {
+                assert!(
+                    (w.length - p).abs() < 1e-3,
+                    "length jumps {} m at {deg}°",
+                    (w.length - p).abs()
+                );
+            }
+            prev = Some(w.length);
+        }
+        assert!(wrapped > 100 && wrapped < 1100, "{wrapped} of 1201 wrapped");
+    }
+
+    #[test]
     fn cylinder_length_continuous_as_the_line_crosses_the_axis() {
         let (p0, axis, r) = (Vec3::zeros(), Vec3::z(), 0.02);
         let obs = Obstacle::Cylinder {
             point: p0,
             axis,
             radius: r,
+            half_length: f64::INFINITY,
         };
         let at = |y: f64| (Vec3::new(-0.1, y, -0.02), Vec3::new(0.1, y, 0.03));
         let (a, b) = at(0.05);

@@ -16,7 +16,7 @@
 use super::image::RgbaImage;
 use super::types::{Label, LabelKind, Legend, Scene};
 
-/// An axis-aligned rectangle on the image [px], x right, y down.
+/// An axis-aligned rectangle on the image \[px\], x right, y down.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Area {
     /// Left.
@@ -50,7 +50,7 @@ impl Area {
         }
     }
 
-    /// The area two rectangles share [px²].
+    /// The area two rectangles share \[px²\].
     pub fn overlap(&self, o: &Area) -> f32 {
         let w = (self.x1.min(o.x1) - self.x0.max(o.x0)).max(0.0);
         let h = (self.y1.min(o.y1) - self.y0.max(o.y0)).max(0.0);
@@ -77,9 +77,9 @@ impl Area {
 pub struct PlacedLabel {
     /// Index into the scene's labels.
     pub index: usize,
-    /// The anchor's image position [px].
+    /// The anchor's image position \[px\].
     pub anchor: (f32, f32),
-    /// Where the text goes [px].
+    /// Where the text goes \[px\].
     pub area: Area,
     /// Placed away from the anchor: draw a leader line.
     pub leader: bool,
@@ -89,7 +89,7 @@ pub struct PlacedLabel {
 const LABEL_GAP: f32 = 6.0;
 
 /// Place `labels` (module docs) on a `width` × `height` image seen through `camera`, `size`
-/// giving a text's width and height [px], keeping clear of `keep_out` (the legend, warnings,
+/// giving a text's width and height \[px\], keeping clear of `keep_out` (the legend, warnings,
 /// the hand's handle …). The result is in placing order.
 pub fn place_labels(
     labels: &[Label],
@@ -158,9 +158,9 @@ pub fn place_labels(
 
 /// How text is measured and drawn onto an image.
 pub trait TextPainter {
-    /// Width and height [px] of `text` at font size `size_px`.
+    /// Width and height \[px\] of `text` at font size `size_px`.
     fn measure(&mut self, text: &str, size_px: f32) -> (f32, f32);
-    /// Draw `text` with its top-left corner at (x, y) [px].
+    /// Draw `text` with its top-left corner at (x, y) \[px\].
     fn draw(
         &mut self,
         img: &mut RgbaImage,

@@ -50,7 +50,7 @@ pub struct WrapSurface {
     pub axis: Vec3,
     /// Radius \[m\].
     pub radius: f64,
-    /// Half its length along the axis [m], centred on `centre` (cylinders; infinite if the
+    /// Half its length along the axis \[m\], centred on `centre` (cylinders; infinite if the
     /// asset gives no length).
     pub half_length: f64,
 }

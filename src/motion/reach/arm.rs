@@ -212,7 +212,7 @@ pub fn solve_arm_from(
     solve_arm_with(model, target, torso, start, Swivel::Rule)
 }
 
-/// The posture that puts the grip at `target` [m] (lab) with the smallest change from `start`
+/// The posture that puts the grip at `target` \[m\] (lab) with the smallest change from `start`
 /// (the app's hand drag, issue 33 item 7): the elbow flexion the distance asks for, and the
 /// arm's plane carried from `start`'s by the least rotation of the reach direction instead of
 /// being set by the swivel rule — so a posture the user set (any axial rotation) is continued
