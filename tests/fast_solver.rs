@@ -331,12 +331,15 @@ fn fast_solver_matches_clarabel_on_every_frame_of_the_study_grid() {
 /// hold frame of the new grid (azimuth 90°, elevation 35°, 85 %, frame 101): both solvers must
 /// diagnose it with the same rows (whether Clarabel's raw answer there also had a large
 /// residual was not re-checked). The row that cannot be met was 5 (arm torque y) until D59
-/// (2026-12-24) turned that hold's humerus from 85° to 71° of external rotation; it is 4 (arm
-/// torque x) since.
+/// (2026-12-24) turned that hold's humerus from 85° to 71° of external rotation; it was 4 (arm
+/// torque x) until D66 (2026-12-25) wrapped the rotator cuff about the humeral shaft, which
+/// made that frame solvable. The frame pinned since is azimuth 120°, elevation 35°, 85 %,
+/// frame 60 (the reach), where both solvers find rows 2 and 20 (arm force y, GH stability y)
+/// unmet (Clarabel's unpolished answer misses the rows by an infinity norm of 29.5).
 #[test]
 fn clarabel_solved_with_a_large_residual_is_diagnosed_infeasible() {
     let target = shoulderlab::motion::reach::Target {
-        azimuth_deg: 90.0,
+        azimuth_deg: 120.0,
         elevation_deg: 35.0,
         distance_pct: 85.0,
     };
@@ -349,7 +352,7 @@ fn clarabel_solved_with_a_large_residual_is_diagnosed_infeasible() {
     let mut params = p.trial().params.clone();
     params.stability_multiplier = 0.7;
     p.set_params(params).expect("valid");
-    let problem = p.system(100).expect("system").expect("frame");
+    let problem = p.system(60).expect("system").expect("frame");
     let c = solve(&problem).expect("valid");
     assert_eq!(c.status, SolveStatus::Infeasible, "{c:?}");
     let f = FastSolver::new()
@@ -361,7 +364,8 @@ fn clarabel_solved_with_a_large_residual_is_diagnosed_infeasible() {
             .as_ref()
             .map(|i| i.rows.iter().map(|r| r.0).collect::<Vec<_>>())
     };
-    assert_eq!(rows(&c), Some(vec![4]));
+    assert_eq!(rows(&c), Some(vec![2, 20]));
     assert_eq!(rows(&f), rows(&c));
-    assert_eq!(shoulderlab::equilibrium::ROW_NAMES[4], "arm torque x");
+    let names = [2, 20].map(|r| shoulderlab::equilibrium::ROW_NAMES[r]);
+    assert_eq!(names, ["arm force y", "GH stability y"]);
 }
