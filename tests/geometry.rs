@@ -141,7 +141,8 @@ fn scapular_angles_outside_ribcage_over_sweep() {
 }
 
 fn surface_distance(m: &Model, f: &GeometryFrame, wrap: usize, p: &Vec3) -> (f64, Vec3) {
-    // Signed distance from the surface (positive outside) and the outward normal.
+    // Signed distance from the surface (positive outside) and the outward normal of the side
+    // (radial for a cylinder, which may be finite: beyond its ends a point is outside).
     let w = &m.wraps[wrap];
     let pose = f.poses.get(w.bone);
     let c = pose.apply(&w.centre);
@@ -154,14 +155,35 @@ fn surface_distance(m: &Model, f: &GeometryFrame, wrap: usize, p: &Vec3) -> (f64
             let ax = pose.rot * w.axis;
             let d = p - c;
             let rad = d - ax * d.dot(&ax);
-            (rad.norm() - w.radius, rad.normalize())
+            let (out_r, out_h) = (rad.norm() - w.radius, d.dot(&ax).abs() - w.half_length);
+            let dist = if out_r <= 0.0 && out_h <= 0.0 {
+                out_r.max(out_h)
+            } else {
+                out_r.max(0.0).hypot(out_h.max(0.0))
+            };
+            (dist, rad.normalize())
         }
     }
 }
 
+/// True if `p` lies on the rim of one end of a finite cylinder (where a path may come over
+/// the edge instead of leaving the side on a tangent).
+fn on_rim(m: &Model, f: &GeometryFrame, wrap: usize, p: &Vec3) -> bool {
+    let w = &m.wraps[wrap];
+    if w.kind != WrapKind::Cylinder || !w.half_length.is_finite() {
+        return false;
+    }
+    let pose = f.poses.get(w.bone);
+    let ax = pose.rot * w.axis;
+    let d = p - pose.apply(&w.centre);
+    let rad = d - ax * d.dot(&ax);
+    (rad.norm() - w.radius).abs() < 1e-9 && (d.dot(&ax).abs() - w.half_length).abs() < 1e-9
+}
+
 fn segment_min_distance(m: &Model, f: &GeometryFrame, wrap: usize, a: &Vec3, b: &Vec3) -> f64 {
-    // Minimum of the signed surface distance along a straight segment (dense sampling plus
-    // the analytic closest point for spheres and cylinders).
+    // Minimum of the signed surface distance along a straight segment (the analytic closest
+    // point for spheres and infinite cylinders; for a finite cylinder the part of the segment
+    // within its length, and the signed distance sampled densely along the segment).
     let w = &m.wraps[wrap];
     let pose = f.poses.get(w.bone);
     let c = pose.apply(&w.centre);
@@ -175,7 +197,15 @@ fn segment_min_distance(m: &Model, f: &GeometryFrame, wrap: usize, a: &Vec3, b: 
     };
     let d = bb - aa;
     let t = ((cc - aa).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
-    ((aa + d * t) - cc).norm() - w.radius
+    let analytic = ((aa + d * t) - cc).norm() - w.radius;
+    if w.kind == WrapKind::Sphere || !w.half_length.is_finite() {
+        return analytic;
+    }
+    let at = |t: f64| surface_distance(m, f, wrap, &(a + (b - a) * t)).0;
+    let sampled = (0..=2000)
+        .map(|k| at(k as f64 / 2000.0))
+        .fold(f64::INFINITY, f64::min);
+    sampled.min(at(t))
 }
 
 #[test]
@@ -184,6 +214,7 @@ fn wrapping_outside_and_tangent() {
     let mut wrapped = 0;
     let mut clear = 0;
     let mut wrong_side = 0;
+    let mut rim = 0;
     for p in sweep() {
         let f = m.frame(&p);
         for (i, path) in f.paths.iter().enumerate() {
@@ -223,6 +254,12 @@ fn wrapping_outside_and_tangent() {
                     let k = path.points.iter().position(|q| q.on_wrap).unwrap_or(1);
                     let l = path.points.iter().rposition(|q| q.on_wrap).unwrap_or(k);
                     for (a, b) in [(k - 1, k), (l + 1, l)] {
+                        // Over the rim of a finite cylinder's end the path bends at the edge:
+                        // no tangent there (docs/model.md §4.5.4, D66).
+                        if on_rim(&m, &f, wi, &path.points[b].p) {
+                            rim += 1;
+                            continue;
+                        }
                         let u = (path.points[b].p - path.points[a].p).normalize();
                         let (_, n) = surface_distance(&m, &f, wi, &path.points[b].p);
                         let angle = u.dot(&n).abs().asin();
@@ -250,7 +287,7 @@ fn wrapping_outside_and_tangent() {
     assert!(
         wrapped > 100 && clear > 100 && wrong_side > 10,
         "the sweep exercises every state ({wrapped} wrapped, {wrong_side} of them from the wrong \
-         side, {clear} clear)"
+         side, {rim} ends over a cylinder's rim, {clear} clear)"
     );
 }
 
@@ -340,6 +377,142 @@ fn path_lengths_continuous_over_posture_walks() {
     }
     assert!(steps > 1500);
     assert!(all.is_empty(), "path lengths jump:\n{}", all.join("\n"));
+}
+
+/// The largest change of each wrapped element's length per 1° step along a walk, and where.
+fn one_degree_steps(
+    m: &Model,
+    at: &dyn Fn(f64) -> Posture,
+    range: (f64, f64),
+    wrapped: &[usize],
+) -> Vec<(usize, f64, f64)> {
+    let lengths = |x: f64| -> Vec<f64> { m.frame(&at(x)).paths.iter().map(|p| p.length).collect() };
+    let n = (range.1 - range.0).round() as usize;
+    let mut worst: Vec<(usize, f64, f64)> = wrapped.iter().map(|&i| (i, range.0, 0.0)).collect();
+    let mut l0 = lengths(range.0);
+    for k in 1..=n {
+        let x = range.0 + k as f64;
+        let l1 = lengths(x);
+        for w in &mut worst {
+            let d = (l1[w.0] - l0[w.0]).abs();
+            if d > w.2 {
+                *w = (w.0, x - 0.5, d);
+            }
+        }
+        l0 = l1;
+    }
+    worst
+}
+
+#[test]
+#[ignore = "open (docs/model.md §4.5.4, D68): 37 steps over 5 mm/° (65 before D68) — 7 on the shaft cylinders where the origin passes the cylinder's end (infraspinatus I/II, teres minor; up to 20 mm) and 30 on the deltoid sphere (up to 16 mm)"]
+fn wrapped_lengths_change_smoothly_in_one_degree_walks() {
+    // docs/model.md §4.5.4, Decision D68: over ordinary postures (plane 0–110°, elevation
+    // 10–130°, axial rotation −60…60°, elbow 30°) no wrapped element's length changes by more
+    // than 5 mm in a 1° step of elevation or axial rotation — a muscle–tendon unit of the
+    // shoulder changes by at most about 1 mm/° (its moment arm, ≤ 5 cm, times π/180). A
+    // wrapping rule that sends a path the long way round a cylinder, or onto the other side of
+    // it, shows here as a step of centimetres.
+    let m = model(1.0);
+    let wrapped: Vec<usize> = m
+        .elements
+        .iter()
+        .enumerate()
+        .filter(|(_, e)| e.wrap.is_some())
+        .map(|(i, _)| i)
+        .collect();
+    assert!(wrapped.len() > 10);
+    let p = |plane: f64, elev: f64, axial: f64| {
+        Posture::from_degrees(plane, elev, axial, 30.0, 0.0, 0.0).expect("range")
+    };
+    const LIMIT: f64 = 0.005;
+    let mut bad = Vec::new();
+    let mut walks = 0;
+    for plane in [0.0, 30.0, 60.0, 90.0, 110.0] {
+        for elev in [10.0, 30.0, 50.0, 70.0, 90.0, 130.0] {
+            walks += 1;
+            for (i, x, d) in one_degree_steps(&m, &|x| p(plane, elev, x), (-60.0, 60.0), &wrapped) {
+                if d > LIMIT {
+                    bad.push(format!(
+                        "element {}: {:.1} mm at rotation {x}° (plane {plane}°, elevation {elev}°)",
+                        i + 1,
+                        d * 1e3
+                    ));
+                }
+            }
+        }
+        for axial in [-60.0, -45.0, -30.0, 0.0, 30.0, 60.0] {
+            walks += 1;
+            for (i, x, d) in one_degree_steps(&m, &|x| p(plane, x, axial), (10.0, 130.0), &wrapped)
+            {
+                if d > LIMIT {
+                    bad.push(format!(
+                        "element {}: {:.1} mm at elevation {x}° (plane {plane}°, rotation {axial}°)",
+                        i + 1,
+                        d * 1e3
+                    ));
+                }
+            }
+        }
+    }
+    assert_eq!(walks, 60);
+    assert!(
+        bad.is_empty(),
+        "{} length steps over 5 mm/°:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+}
+
+#[test]
+fn cylinder_paths_never_step_by_half_a_turn_in_one_degree_walks() {
+    // Decision D68: over the same 60 walks, no cylinder-wrapped element's length changes by
+    // half a turn of its cylinder (π·r, 44–47 mm for the shaft cylinders) in a 1° step. Before
+    // D68 the fixed winding's full turn stepped by up to 93 mm (subscapularis III).
+    let m = model(1.0);
+    let on_cylinder: Vec<usize> = m
+        .elements
+        .iter()
+        .enumerate()
+        .filter(|(_, e)| {
+            e.wrap
+                .is_some_and(|w| m.wraps[w.surface].kind == WrapKind::Cylinder)
+        })
+        .map(|(i, _)| i)
+        .collect();
+    assert!(on_cylinder.len() >= 10);
+    let p = |plane: f64, elev: f64, axial: f64| {
+        Posture::from_degrees(plane, elev, axial, 30.0, 0.0, 0.0).expect("range")
+    };
+    let mut bad = Vec::new();
+    let mut check = |steps: Vec<(usize, f64, f64)>, walk: String| {
+        for (i, x, d) in steps {
+            let half_turn =
+                std::f64::consts::PI * m.wraps[m.elements[i].wrap.expect("wraps").surface].radius;
+            if d >= half_turn {
+                bad.push(format!(
+                    "element {}: {:.1} mm at {x}° ({walk})",
+                    i + 1,
+                    d * 1e3
+                ));
+            }
+        }
+    };
+    for plane in [0.0, 30.0, 60.0, 90.0, 110.0] {
+        for elev in [10.0, 30.0, 50.0, 70.0, 90.0, 130.0] {
+            check(
+                one_degree_steps(&m, &|x| p(plane, elev, x), (-60.0, 60.0), &on_cylinder),
+                format!("rotation walk, plane {plane}°, elevation {elev}°"),
+            );
+        }
+        for axial in [-60.0, -45.0, -30.0, 0.0, 30.0, 60.0] {
+            check(
+                one_degree_steps(&m, &|x| p(plane, x, axial), (10.0, 130.0), &on_cylinder),
+                format!("elevation walk, plane {plane}°, rotation {axial}°"),
+            );
+        }
+    }
+    assert!(bad.is_empty(), "half-turn steps:\n{}", bad.join("\n"));
 }
 
 #[test]
