@@ -137,7 +137,7 @@ impl ShoulderApp {
     /// Render the view offscreen at any size (not a screen grab) and save it in the export
     /// folder under the first free name of `shoulderlab_view.png`, `shoulderlab_view_2.png`, …
     /// (a download in the browser): `Some(where)` when saved, `None` while the browser reads it
-    /// back (then [`ShoulderApp::poll_png_export`] saves it).
+    /// back (then `ShoulderApp::poll_png_export` saves it).
     pub fn export_png(&mut self, size: [u32; 2]) -> Result<Option<String>, ExportFailure> {
         let name = free_png_name(&self.settings.export_dir);
         let path = self.settings.export_dir.join(name);

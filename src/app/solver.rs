@@ -14,7 +14,7 @@
 //!
 //! The worker answers with the evaluation alone ([`Answer`]); where the answer is taken
 //! ([`Solver::poll`]) it gets the model it is shown with (one per subject and rhythm form,
-//! [`ModelCache`]), its bone meshes and, in posture mode, its [`StaticHoldReport`].
+//! `ModelCache`), its bone meshes and, in posture mode, its [`StaticHoldReport`].
 //!
 //! Anatomical bone meshes: on the desktop the embedded asset gives every model its meshes; in
 //! the browser the asset arrives later (fetched beside the module), and from then on
@@ -280,7 +280,7 @@ fn solve_job() -> impl FnMut(Job) -> Option<Reply> {
 
 /// The background solver: requests go to the platform's [`Worker`] (on the desktop a thread;
 /// in the browser a Web Worker, [`super::solver_worker::SolveService`]); only the newest request's answer is taken,
-/// and it is shown with the model of its subject ([`ModelCache`]).
+/// and it is shown with the model of its subject (`ModelCache`).
 pub struct Solver {
     worker: Worker<Job, Reply>,
     /// Motion files read in memory (the browser's picker: no file system): a scenario naming

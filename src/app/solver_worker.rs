@@ -20,7 +20,7 @@ const SLICE_TARGET: Duration = Duration::from_millis(12);
 /// The browser's solver worker (a Web Worker with its own instance of the module, driven by
 /// `web/solver-worker.js` through `src/web.rs`): jobs arrive as bytes ([`super::wire`]), the
 /// same [`SolveCore`] as the desktop's thread evaluates them in slices of about
-/// [`SLICE_TARGET`]
+/// `SLICE_TARGET`
 /// ([`Progress::set_budget`](crate::pipeline::progress::Progress::set_budget), the frame
 /// budget adapted to the time a frame
 /// takes), and between slices the worker reads newer jobs: a newer job replaces (cancels) the

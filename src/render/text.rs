@@ -5,7 +5,7 @@
 //! ([`crate::scene::overlay::annotate`]), so they read as the app does.
 //!
 //! In: text, a font size \[px\], a colour. Out: pixels blended into an
-//! [`RgbaImage`](crate::scene::image::RgbaImage).
+//! [`RgbaImage`].
 
 use std::sync::Arc;
 
