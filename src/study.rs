@@ -209,9 +209,9 @@ pub struct LeftOut {
 /// Cheap (no motion, no solve): every subject of a study is checked before anything is solved.
 pub fn bsp_refusal(subject: &Subject) -> Option<crate::dynamics::BspError> {
     use crate::dynamics::{BodySegmentParameters, DynamicsOptions, SegmentLengths};
-    // The regressions need only sex, stature and mass; the lengths (which de Leva's radii of
-    // gyration use) are proportions of stature near the arm's (Drillis & Contini's 0.186,
-    // 0.146, 0.108), valid for every stature the subject check accepts.
+    // The regressions need only sex, stature and mass. The segment lengths are checked for
+    // being positive and used only by de Leva's radii of gyration, which cannot refuse a
+    // subject: fixed fractions of stature of about the arm's proportions serve here.
     let lengths = SegmentLengths {
         upper_arm_m: 0.186 * subject.stature_m,
         forearm_m: 0.146 * subject.stature_m,
