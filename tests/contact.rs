@@ -3,6 +3,9 @@
 //! OrthoLoad trial (skipped without ../shared).
 
 use std::path::{Path, PathBuf};
+#[path = "support/s8r_files.rs"]
+mod s8r_files;
+
 use std::process::{Command, Output};
 
 fn bin() -> Command {
@@ -263,13 +266,9 @@ fn bad_contact_files_are_refused_with_file_line_and_what_to_do() {
 #[test]
 fn reference_orthoload_trial_end_to_end() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let refdir = root.join("../shared/reference/orthoload-s8r-ff");
-    let trc = refdir.join("transformed_MSffkg1.trc");
-    let force = refdir.join("S8R_200809_1_39_MSffkg1_tx.txt");
-    if !trc.exists() || !force.exists() {
-        eprintln!("skipped: {} not found", refdir.display());
+    let Some((trc, force)) = s8r_files::s8r_files() else {
         return;
-    }
+    };
     let out = tmpdir("s8r");
     let o = bin()
         .args(["evaluate", "--contact"])

@@ -7,6 +7,9 @@
 //! what holds today (every frame solved, the measures are numbers, the shape follows: r ≥ 0.6)
 //! so that a change that loses it fails.
 use std::path::{Path, PathBuf};
+#[path = "support/s8r_files.rs"]
+mod s8r_files;
+
 use std::process::Command;
 
 /// The figures `evaluate --contact` prints: RMSE [% BW], peak ratio, r, frames not solved.
@@ -22,13 +25,9 @@ struct Figures {
 /// docs/lab-files.md; `None` when the reference data are not there.
 fn s8r(name: &str) -> Option<Figures> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let refdir = root.join("../shared/reference/orthoload-s8r-ff");
-    let trc = refdir.join("transformed_MSffkg1.trc");
-    let force = refdir.join("S8R_200809_1_39_MSffkg1_tx.txt");
-    if !trc.exists() || !force.exists() {
-        eprintln!("skipped: {} not found", refdir.display());
+    let Some((trc, force)) = s8r_files::s8r_files() else {
         return None;
-    }
+    };
     let out: PathBuf = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("validation-{name}"));
     let _ = std::fs::remove_dir_all(&out);
     let o = Command::new(env!("CARGO_BIN_EXE_shoulderlab"))
