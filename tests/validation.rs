@@ -25,9 +25,7 @@ struct Figures {
 /// docs/lab-files.md; `None` when the reference data are not there.
 fn s8r(name: &str) -> Option<Figures> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let Some((trc, force)) = s8r_files::s8r_files() else {
-        return None;
-    };
+    let (trc, force) = s8r_files::s8r_files()?;
     let out: PathBuf = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("validation-{name}"));
     let _ = std::fs::remove_dir_all(&out);
     let o = Command::new(env!("CARGO_BIN_EXE_shoulderlab"))
